@@ -18,8 +18,10 @@ __all__ = [
     "check_matrices",
     "check_quaternions",
     "check_finite",
+    "check_scalar",
     "check_angles",
     "check_rigid",
+    "check_affine",
     "broadcast_shapes",
     "shape_str",
 ]
@@ -62,6 +64,17 @@ def check_finite(arr: np.ndarray, name: str) -> None:
         if n_inf:
             parts.append(f"{n_inf} infinite")
         raise ValueError(f"{name} must be finite, but it has {' and '.join(parts)} value(s)")
+
+
+def check_scalar(x: Any, name: str, *, positive: bool = False) -> float:
+    """A single finite number as a Python float; with ``positive`` it must be ``> 0``."""
+    arr = as_float_array(x, name)
+    if arr.ndim != 0:
+        raise ValueError(f"{name} must be a single number, got an array of shape {shape_str(arr.shape)}")
+    value = float(arr)
+    if positive and not value > 0:
+        raise ValueError(f"{name} must be positive, got {value:g}")
+    return value
 
 
 def check_last_axis(x: Any, name: str, size: int, *, what: str = "", finite: bool = True) -> np.ndarray:
@@ -126,6 +139,17 @@ def check_rigid(m: Any, name: str, *, atol: float = 1e-6) -> np.ndarray:
         )
     if np.any(det < 0):
         raise ValueError(f"{name} is not rigid: its 3x3 block has determinant -1 (a reflection)")
+    return arr
+
+
+def check_affine(m: Any, name: str, *, atol: float = 1e-9) -> np.ndarray:
+    """4×4 homogeneous transforms ``(..., 4, 4)`` with bottom row ``(0, 0, 0, 1)`` (scale and shear allowed)."""
+    arr = check_matrices(m, name, sizes=(4,))
+    if arr.size and np.any(np.abs(arr[..., 3, :] - np.array([0.0, 0.0, 0.0, 1.0])) > atol):
+        raise ValueError(
+            f"{name} must have bottom row (0, 0, 0, 1): it is not an affine 4x4 transform "
+            "(x = T @ [x, 1] with column vectors)"
+        )
     return arr
 
 

@@ -1,0 +1,892 @@
+"""Inverse kinematics (lecture: "Inverse kinematics", "Gradient descent", "Example of inverse kinematics").
+
+Forward kinematics gives the end points ``x(p)`` from the parameters ``p``; inverse kinematics asks for
+parameters that put chosen end points on targets ``x_t``. The lecture writes it as a constrained
+non-linear least-squares problem::
+
+    min_p  E(p) = Σ_i ‖x_i(p) − x_{t,i}‖²     such that   p_min ≤ p ≤ p_max
+
+Conventions (``docs/conventions.md``):
+
+* **Unknowns.** ``p`` is every Euler angle of every bone, stacked: ``p = angles.reshape(-1)`` of the
+  skeleton's ``(n, 3)`` angle array, so ``p[3j + a]`` is angle ``θ_{a+1}`` of bone ``j``. Angles are
+  radians. Public functions take angles as an ``(n, 3)`` array and also accept the flat ``(3n,)``
+  vector ``p``; what they return has the layout they were given.
+* **End points.** ``bones`` names the bones whose *tips* ``x_i = T_i T̂_i (L_i, 0, 0, 1)ᵗ`` are the end
+  points: bone indices or bone names, in any order (``targets[i]`` belongs to ``bones[i]``); ``-1`` is
+  the last bone and ``None`` every bone, as in ``coursekit.skeleton.tip_positions``.
+* **Jacobian.** ``J = dx/dp`` has shape ``(3k, 3n)`` with ``J[3i + c, 3j + a] = ∂x_{i,c} / ∂θ_{j,a+1}``:
+  row block ``i`` is end point ``i`` (coordinate ``c``), column block ``j`` is bone ``j`` (angle ``a``).
+* **Gradient.** ``∇E = Jᵀ · 2 (x − x_t)`` (the lecture's ``Jᵗ dE/dx``), with the layout of ``p``.
+* **Gradient descent** moves *against* the gradient: ``p ← proj(p − σ ∇E)``, ``σ > 0``.
+* **Constraints.** ``p_min ≤ p ≤ p_max`` come from ``skeleton.limits`` (``±inf`` when unbounded) and the
+  projection onto them is clamping, :func:`project`.
+
+Solvers: :func:`projected_gradient_descent` (the lecture's method, with the backtracking
+:func:`line_search`), :func:`gauss_newton` and :func:`levenberg_marquardt`; :func:`solve_ik` picks one
+by name and returns an :class:`IKResult`. The default is Levenberg–Marquardt: plain gradient descent
+reaches a target only linearly, and on a stretched arm (whose Jacobian is badly conditioned) it needs
+thousands of iterations to come within ``1e-4`` of the arm's length; Levenberg–Marquardt gets there in
+a handful (see ``solve_ik``).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any, Callable, Sequence
+
+import numpy as np
+
+from ._checks import as_float_array, check_vectors, shape_str
+from .skeleton import Skeleton, forward_kinematics
+
+__all__ = [
+    "METHODS",
+    "DEFAULT_METHOD",
+    "FD_EPS",
+    "IKResult",
+    "resolve_bones",
+    "end_points",
+    "energy",
+    "jacobian",
+    "gradient",
+    "project",
+    "line_search",
+    "projected_gradient_descent",
+    "gauss_newton",
+    "levenberg_marquardt",
+    "solve_ik",
+]
+
+METHODS = ("gradient_descent", "gauss_newton", "levenberg_marquardt")
+"""The names :func:`solve_ik` accepts for ``method``."""
+
+DEFAULT_METHOD = "levenberg_marquardt"
+"""The method :func:`solve_ik` uses unless told otherwise (see its docstring for why)."""
+
+FD_EPS = 1e-6
+"""Step (radians) of the central-difference Jacobian.
+
+Central differences have truncation error ``O(eps²)`` and rounding error ``O(machine eps / eps)``;
+``1e-6`` rad balances the two near ``1e-10`` times the arm's length, far below any grading tolerance.
+"""
+
+DEFAULT_MAX_STEP = math.pi / 4
+"""The line search's first trial step changes no angle by more than this (radians)."""
+
+DEFAULT_TOL_FACTOR = 1e-5
+"""The default energy tolerance is ``(DEFAULT_TOL_FACTOR · length)²`` (``length``: see :func:`solve_ik`)."""
+
+
+# ----------------------------------------------------------------------------------------------
+# argument checks
+# ----------------------------------------------------------------------------------------------
+
+
+def _check_skeleton(skeleton: Any) -> Skeleton:
+    if not isinstance(skeleton, Skeleton):
+        raise TypeError(
+            f"skeleton must be a coursekit.skeleton.Skeleton, got {type(skeleton).__name__}"
+        )
+    return skeleton
+
+
+def _check_angles(skeleton: Skeleton, angles: Any, name: str = "angles") -> tuple[np.ndarray, bool]:
+    """Angles as ``(..., n, 3)``; also says whether they were given flat, ``(..., 3n)``."""
+    a = as_float_array(angles, name)
+    n = skeleton.n_bones
+    if a.ndim >= 2 and a.shape[-2:] == (n, 3):
+        return a, False
+    if a.ndim >= 1 and a.shape[-1] == 3 * n:
+        return a.reshape(a.shape[:-1] + (n, 3)), True
+    raise ValueError(
+        f"{name} must have shape ({n}, 3) (three Euler angles for each of the skeleton's {n} bones) "
+        f"or be the flat vector p of shape ({3 * n},), got shape {shape_str(a.shape)}"
+    )
+
+
+def resolve_bones(skeleton: Skeleton, bones: Any) -> np.ndarray:
+    """The end-point bones as an int array ``(k,)``, as ``Skeleton.indices`` reads them.
+
+    Bone indices (a negative index counts from the end, ``-1`` is the last bone), bone names, or a
+    list mixing both, in any order; a single index or name gives one end point; ``None`` means every
+    bone (as in ``tip_positions``). An unknown name or an index out of range is a ``ValueError`` that
+    names it; an empty list is a ``ValueError`` too.
+    """
+    skeleton = _check_skeleton(skeleton)
+    if isinstance(bones, np.ndarray) and bones.dtype.kind == "f":
+        raise TypeError(f"bones must be bone indices (integers) or names, got floats {bones.tolist()}")
+    idx = skeleton.indices(bones)
+    if idx.size == 0:
+        raise ValueError("bones is empty: name at least one bone whose tip is an end point")
+    return np.asarray(idx, dtype=np.intp)
+
+
+def _check_targets(targets: Any, k: int, *, batch: bool = False) -> np.ndarray:
+    t = check_vectors(targets, "targets")
+    if t.ndim == 1 and k == 1:
+        t = t[None, :]
+    if t.ndim < 2 or t.shape[-2] != k or (not batch and t.ndim != 2):
+        lead = "(..., " if batch else "("
+        raise ValueError(
+            f"targets must have shape {lead}{k}, 3): one 3D target for each of the {k} end point(s) in "
+            f"bones, got shape {shape_str(t.shape)}"
+        )
+    return t
+
+
+def _check_positive(x: Any, name: str, *, allow_none: bool = False, allow_zero: bool = False) -> float | None:
+    if x is None and allow_none:
+        return None
+    v = as_float_array(x, name)
+    if v.ndim != 0:
+        raise ValueError(f"{name} must be a single number, got shape {shape_str(v.shape)}")
+    v = float(v)
+    if v < 0 or (v == 0 and not allow_zero):
+        raise ValueError(f"{name} must be {'≥ 0' if allow_zero else 'positive'}, got {v}")
+    return v
+
+
+def _check_count(x: Any, name: str, *, minimum: int = 0) -> int:
+    if isinstance(x, (bool, np.bool_)) or not isinstance(x, (int, np.integer)):
+        raise TypeError(f"{name} must be an integer, got {type(x).__name__}")
+    if x < minimum:
+        raise ValueError(f"{name} must be ≥ {minimum}, got {x}")
+    return int(x)
+
+
+def _check_method(method: Any) -> str:
+    if method not in METHODS:
+        raise ValueError(f"method must be one of {', '.join(repr(m) for m in METHODS)}; got {method!r}")
+    return method
+
+
+# ----------------------------------------------------------------------------------------------
+# kinematics pieces
+# ----------------------------------------------------------------------------------------------
+
+
+def _chain_mask(skeleton: Skeleton, idx: np.ndarray) -> np.ndarray:
+    """``mask[i, j]``: is bone ``j`` the end-point bone ``idx[i]`` or one of its ancestors?"""
+    n = skeleton.n_bones
+    parents = np.asarray(skeleton.parents)
+    mask = np.zeros((len(idx), n), dtype=bool)
+    for i, b in enumerate(idx):
+        j, steps = int(b), 0
+        while j >= 0 and steps <= n:
+            mask[i, j] = True
+            j, steps = int(parents[j]), steps + 1
+    return mask
+
+
+def _tips(skeleton: Skeleton, T: np.ndarray, idx: np.ndarray) -> np.ndarray:
+    """Posed tips of bones ``idx`` from the FK transforms: ``T_i ê_i`` with ``ê_i = T̂_i (L_i,0,0,1)ᵗ``."""
+    Tk = T[..., idx, :3, :]
+    return np.einsum("...kij,kj->...ki", Tk[..., :3], skeleton.rest_tips[idx]) + Tk[..., 3]
+
+
+def end_points(skeleton: Skeleton, angles: Any, bones: Any = None) -> np.ndarray:
+    """The end points ``x_i(p)``: the posed tips ``T_i T̂_i (L_i, 0, 0, 1)ᵗ`` of ``bones``, ``(..., k, 3)``.
+
+    ``angles`` ``(..., n, 3)`` (or flat ``(..., 3n)``), radians. Same values as
+    ``coursekit.skeleton.tip_positions`` for the same bones.
+    """
+    skeleton = _check_skeleton(skeleton)
+    a, _ = _check_angles(skeleton, angles)
+    idx = resolve_bones(skeleton, bones)
+    return _tips(skeleton, forward_kinematics(skeleton, a), idx)
+
+
+def energy(skeleton: Skeleton, angles: Any, bones: Any, targets: Any) -> np.ndarray | float:
+    """The lecture's IK energy ``E(p) = Σ_i ‖x_i(p) − x_{t,i}‖²`` over the chosen end points.
+
+    ``angles`` ``(..., n, 3)`` or flat ``(..., 3n)`` (radians); ``bones`` the ``k`` end-point bones
+    (indices or names, see :func:`resolve_bones`); ``targets`` ``(k, 3)`` (or ``(..., k, 3)``,
+    broadcast against the batch of angles; ``(3,)`` when ``k = 1``). Returns a float for one pose,
+    an array ``(...)`` for a batch.
+    """
+    skeleton = _check_skeleton(skeleton)
+    a, _ = _check_angles(skeleton, angles)
+    idx = resolve_bones(skeleton, bones)
+    t = _check_targets(targets, len(idx), batch=True)
+    x = end_points(skeleton, a, idx)
+    try:
+        e = np.sum((x - t) ** 2, axis=(-2, -1))
+    except ValueError:
+        raise ValueError(
+            f"the leading (batch) shapes do not broadcast together: angles {shape_str(a.shape[:-2])}, "
+            f"targets {shape_str(t.shape[:-2])}"
+        ) from None
+    return float(e) if e.ndim == 0 else e
+
+
+def _analytic_jacobian(
+    skeleton: Skeleton, a: np.ndarray, idx: np.ndarray, mask: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """``(J, x)``: the analytic Jacobian ``(..., 3k, 3n)`` and the end points ``(..., k, 3)``."""
+    T = forward_kinematics(skeleton, a)
+    n = skeleton.n_bones
+    parents = np.asarray(skeleton.parents)
+    rest = np.asarray(skeleton.rest_transforms, dtype=float)
+    # A_j = T_{p_j} T̂_j (identity above a root): the frame in which bone j's Euler rotation acts.
+    eye = np.broadcast_to(np.eye(4), T.shape[:-3] + (n, 4, 4))
+    T_parent = np.where((parents >= 0)[:, None, None], T[..., np.maximum(parents, 0), :, :], eye)
+    A = T_parent @ rest
+    RA, heads = A[..., :3, :3], A[..., :3, 3]  # heads: posed h_j = T_j T̂_j (0,0,0,1)ᵗ = A_j (0,0,0,1)ᵗ
+    c2, s2 = np.cos(a[..., 1]), np.sin(a[..., 1])
+    c3, s3 = np.cos(a[..., 2]), np.sin(a[..., 2])
+    one, zero = np.ones_like(c2), np.zeros_like(c2)
+    # Axes in A_j's frame: θ1 turns about Rx(θ3) Rz(θ2) e_x, θ2 about Rx(θ3) e_z, θ3 about e_x.
+    local = np.stack(
+        [
+            np.stack([c2, s2 * c3, s2 * s3], axis=-1),
+            np.stack([zero, -s3, c3], axis=-1),
+            np.stack([one, zero, zero], axis=-1),
+        ],
+        axis=-2,
+    )  # (..., n, 3 angles, 3 coords)
+    omega = np.einsum("...jcd,...jad->...jac", RA, local)  # world axes (..., n, 3, 3)
+    x = _tips(skeleton, T, idx)  # (..., k, 3)
+    lever = x[..., :, None, :] - heads[..., None, :, :]  # (..., k, n, 3)
+    dx = np.cross(omega[..., None, :, :, :], lever[..., :, :, None, :])  # (..., k, n, 3a, 3c)
+    dx = dx * mask[:, :, None, None]
+    k = len(idx)
+    J = np.moveaxis(dx, -1, -3).reshape(a.shape[:-2] + (3 * k, 3 * n))  # (..., k, c, n, a)
+    return J, x
+
+
+def _fd_jacobian(skeleton: Skeleton, a: np.ndarray, idx: np.ndarray, eps: float) -> np.ndarray:
+    n, k = skeleton.n_bones, len(idx)
+    p = a.reshape(a.shape[:-2] + (3 * n,))
+    h = eps * np.eye(3 * n)
+    both = np.stack([p[..., None, :] + h, p[..., None, :] - h], axis=-3)  # (..., 2, 3n, 3n)
+    x = _tips(skeleton, forward_kinematics(skeleton, both.reshape(both.shape[:-1] + (n, 3))), idx)
+    d = (x[..., 0, :, :, :] - x[..., 1, :, :, :]) / (2.0 * eps)  # (..., 3n params, k, 3)
+    return np.swapaxes(d.reshape(d.shape[:-2] + (3 * k,)), -1, -2)
+
+
+def jacobian(
+    skeleton: Skeleton,
+    angles: Any,
+    bones: Any,
+    *,
+    method: str = "analytic",
+    eps: float = FD_EPS,
+) -> np.ndarray:
+    """The kinematics Jacobian ``J = dx/dp``, shape ``(3k, 3n)`` (``(..., 3k, 3n)`` for a batch).
+
+    ``J[3i + c, 3j + a] = ∂x_{i,c} / ∂θ_{j,a+1}``: end point ``i`` (tip of ``bones[i]``), coordinate
+    ``c``; bone ``j``, Euler angle ``a``. ``angles`` ``(..., n, 3)`` or flat ``(..., 3n)``, radians.
+
+    ``method="analytic"``: every Euler angle turns the part of the skeleton below it rigidly about an
+    axis through the bone's posed head ``h_j = T_j T̂_j (0,0,0,1)ᵗ``. With ``A_j = T_{p_j} T̂_j`` (the
+    identity above a root) and ``R = Rx(θ3) Rz(θ2) Rx(θ1)``, a point below bone ``j`` is
+    ``x = A_j Rx(θ3) Rz(θ2) Rx(θ1) z`` with ``z`` independent of bone ``j``'s angles, so
+
+    * ``θ1`` turns about ``ω1 = rot(A_j Rx(θ3) Rz(θ2)) e_x``,
+    * ``θ2`` turns about ``ω2 = rot(A_j Rx(θ3)) e_z``,
+    * ``θ3`` turns about ``ω3 = rot(A_j) e_x``,
+
+    and ``∂x_i/∂θ = ω × (x_i − h_j)`` when bone ``j`` is bone ``i`` or one of its ancestors, else 0.
+
+    ``method="finite_difference"``: central differences, column by column,
+    ``J[:, m] = (x(p + eps e_m) − x(p − eps e_m)) / (2 eps)``, with ``eps`` in radians (default
+    :data:`FD_EPS` ``= 1e-6``; error about ``1e-10`` times the arm's length). Both must agree.
+    """
+    skeleton = _check_skeleton(skeleton)
+    a, _ = _check_angles(skeleton, angles)
+    idx = resolve_bones(skeleton, bones)
+    if method == "analytic":
+        return _analytic_jacobian(skeleton, a, idx, _chain_mask(skeleton, idx))[0]
+    if method == "finite_difference":
+        return _fd_jacobian(skeleton, a, idx, _check_positive(eps, "eps"))
+    raise ValueError(f"method must be 'analytic' or 'finite_difference'; got {method!r}")
+
+
+def gradient(
+    skeleton: Skeleton, angles: Any, bones: Any, targets: Any, *, method: str = "analytic"
+) -> np.ndarray:
+    """The energy's gradient ``∇E = Jᵀ · 2 (x − x_t)``, in the layout of ``angles``.
+
+    ``angles`` ``(..., n, 3)`` gives ``(..., n, 3)``; the flat ``p`` ``(..., 3n)`` gives ``(..., 3n)``.
+    ``method`` is passed to :func:`jacobian`. Gradient descent steps to ``p − σ ∇E`` (``σ > 0``).
+    """
+    skeleton = _check_skeleton(skeleton)
+    a, flat = _check_angles(skeleton, angles)
+    idx = resolve_bones(skeleton, bones)
+    t = _check_targets(targets, len(idx), batch=True)
+    if method == "analytic":
+        J, x = _analytic_jacobian(skeleton, a, idx, _chain_mask(skeleton, idx))
+    else:
+        J, x = jacobian(skeleton, a, idx, method=method), end_points(skeleton, a, idx)
+    try:
+        r = np.broadcast_to(x - t, np.broadcast_shapes(x.shape, t.shape))
+    except ValueError:
+        raise ValueError(
+            f"the leading (batch) shapes do not broadcast together: angles {shape_str(a.shape[:-2])}, "
+            f"targets {shape_str(t.shape[:-2])}"
+        ) from None
+    r = r.reshape(r.shape[:-2] + (-1,))
+    g = 2.0 * np.einsum("...mq,...m->...q", J, r)
+    n = skeleton.n_bones
+    return g if flat else g.reshape(g.shape[:-1] + (n, 3))
+
+
+def _limits_flat(skeleton: Skeleton) -> tuple[np.ndarray, np.ndarray]:
+    lim = np.asarray(skeleton.limits, dtype=float)
+    return lim[..., 0].reshape(-1), lim[..., 1].reshape(-1)
+
+
+def project(skeleton: Skeleton, angles: Any) -> np.ndarray:
+    """Projection onto the joint limits: clamp every angle to ``[min, max]`` (``skeleton.limits``).
+
+    The box ``p_min ≤ p ≤ p_max`` is convex and clamping is its closest-point projection. ``±inf``
+    limits leave an angle free. Returns the layout it was given (``(..., n, 3)`` or flat ``(..., 3n)``).
+    """
+    skeleton = _check_skeleton(skeleton)
+    a, flat = _check_angles(skeleton, angles)
+    lo, hi = _limits_flat(skeleton)
+    out = np.clip(a, lo.reshape(-1, 3), hi.reshape(-1, 3))
+    return out.reshape(out.shape[:-2] + (-1,)) if flat else out
+
+
+# ----------------------------------------------------------------------------------------------
+# line search
+# ----------------------------------------------------------------------------------------------
+
+
+def _backtrack(
+    f: Callable[[np.ndarray], float],
+    proj: Callable[[np.ndarray], np.ndarray],
+    p: np.ndarray,
+    grad: np.ndarray,
+    f_p: float,
+    sigma: float,
+    max_halvings: int,
+) -> tuple[float, np.ndarray, float]:
+    """Halve ``sigma`` until ``f(proj(p − σ grad)) < f_p``; ``(σ, p_new, f_new)`` or ``(0, p, f_p)``."""
+    for _ in range(max_halvings + 1):
+        p_new = np.asarray(proj(p - sigma * grad), dtype=float)
+        f_new = float(f(p_new))
+        if np.isfinite(f_new) and f_new < f_p:
+            return sigma, p_new, f_new
+        sigma *= 0.5
+    return 0.0, p, f_p
+
+
+def line_search(
+    f: Callable[[np.ndarray], float],
+    proj: Callable[[np.ndarray], np.ndarray],
+    p: Any,
+    grad: Any,
+    *,
+    sigma0: float | None = None,
+    max_step: float = DEFAULT_MAX_STEP,
+    max_halvings: int = 30,
+    f_p: float | None = None,
+) -> float:
+    """Backtracking line search for (projected) gradient descent: the step ``σ ≥ 0`` to take.
+
+    The step goes **against** the gradient: the new point is ``p_new = proj(p − σ · grad)``.
+    Starting from a large ``σ``, halve it until ``f(proj(p − σ · grad)) < f(p)``, and return that ``σ``.
+    If no halving up to ``max_halvings`` decreases ``f`` (``p`` is a minimum, or ``grad`` is no descent
+    direction), return ``0.0``: "do not move".
+
+    ``f``: the energy, a function ``p -> float``; ``proj``: the projection onto the constraints,
+    ``p -> p`` (pass ``lambda p: p`` without constraints); ``p``: the current parameters; ``grad``:
+    ``∇E(p)``, same shape as ``p``. The first trial is ``sigma0`` if given, else
+    ``max_step / max|grad|``, so that no angle moves by more than ``max_step`` radians (``π/4``): large
+    for a joint, small enough that the first trial is not meaningless. ``f_p`` may pass ``f(p)`` when
+    it is already known. A trial where ``f`` is NaN or infinite counts as no decrease.
+
+    Typical use::
+
+        g = gradient(skel, p, bones, targets)
+        sigma = line_search(lambda q: energy(skel, q, bones, targets), lambda q: project(skel, q), p, g)
+        p = project(skel, p - sigma * g)
+    """
+    if not callable(f):
+        raise TypeError(f"f must be a function p -> energy, got {type(f).__name__}")
+    if not callable(proj):
+        raise TypeError(f"proj must be a function p -> projected p, got {type(proj).__name__}")
+    p_arr = as_float_array(p, "p")
+    g = as_float_array(grad, "grad")
+    if g.shape != p_arr.shape:
+        raise ValueError(
+            f"grad must have the shape of p, {shape_str(p_arr.shape)}, got shape {shape_str(g.shape)}"
+        )
+    max_halvings = _check_count(max_halvings, "max_halvings")
+    max_step = _check_positive(max_step, "max_step")
+    sigma0 = _check_positive(sigma0, "sigma0", allow_none=True)
+    g_max = float(np.max(np.abs(g))) if g.size else 0.0
+    if g_max == 0.0:
+        return 0.0
+    if f_p is None:
+        f_p = float(f(p_arr))
+    else:
+        f_p = float(_check_positive(f_p, "f_p", allow_zero=True))
+    if not np.isfinite(f_p):
+        raise ValueError(f"f(p) must be finite, got {f_p}")
+    sigma = sigma0 if sigma0 is not None else max_step / g_max
+    return _backtrack(f, proj, p_arr, g, f_p, sigma, max_halvings)[0]
+
+
+# ----------------------------------------------------------------------------------------------
+# solvers
+# ----------------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class IKResult:
+    """What an IK solver found.
+
+    ``angles`` ``(n, 3)`` radians, within the joint limits; ``energies`` ``(iterations + 1,)``: the
+    energy at the start and after every iteration (never increasing); ``converged``: the energy went
+    below ``tol``; ``message``: why it stopped, in words; ``tips`` ``(k, 3)`` and ``tip_error``
+    ``(k,)``: the end points reached and their distances to the targets; ``out_of_reach``: the end
+    points (indices into ``bones``) whose target is farther from their chain's root than the chain is
+    long; ``tol``: the energy tolerance used; ``history``: every iterate ``(iterations + 1, n, 3)`` when
+    asked for (``keep_history=True``), else ``None``; ``evaluations``: forward-kinematics evaluations.
+    """
+
+    angles: np.ndarray
+    energies: np.ndarray
+    iterations: int
+    converged: bool
+    method: str
+    message: str
+    tips: np.ndarray
+    tip_error: np.ndarray
+    bones: np.ndarray
+    targets: np.ndarray
+    tol: float
+    out_of_reach: tuple[int, ...] = ()
+    history: np.ndarray | None = None
+    evaluations: int = 0
+
+    @property
+    def energy(self) -> float:
+        """The final energy, ``energies[-1]``."""
+        return float(self.energies[-1])
+
+    @property
+    def max_tip_error(self) -> float:
+        """The largest distance from an end point to its target."""
+        return float(np.max(self.tip_error))
+
+
+@dataclass
+class _Problem:
+    """One IK problem, flattened: residual ``r(p) = x(p) − x_t`` in ``(3k,)``, ``p`` in ``(3n,)``."""
+
+    skeleton: Skeleton
+    idx: np.ndarray
+    targets: np.ndarray
+    lo: np.ndarray
+    hi: np.ndarray
+    mask: np.ndarray
+    length: float
+    evaluations: int = 0
+    notes: list = field(default_factory=list)
+
+    @classmethod
+    def build(cls, skeleton: Skeleton, bones: Any, targets: Any) -> "_Problem":
+        skeleton = _check_skeleton(skeleton)
+        idx = resolve_bones(skeleton, bones)
+        t = _check_targets(targets, len(idx))
+        lo, hi = _limits_flat(skeleton)
+        mask = _chain_mask(skeleton, idx)
+        lengths = np.asarray(skeleton.lengths, dtype=float)
+        length = float(lengths[mask.any(axis=0)].sum())
+        return cls(skeleton, idx, t, lo, hi, mask, length)
+
+    def start(self, angles0: Any) -> np.ndarray:
+        sk = self.skeleton
+        if angles0 is None:
+            a = np.asarray(sk.angles, dtype=float).reshape(sk.n_bones, 3)
+        else:
+            a, _ = _check_angles(sk, angles0, "angles0")
+            if a.ndim != 2:
+                raise ValueError(
+                    f"angles0 must be one pose of shape ({sk.n_bones}, 3) or ({3 * sk.n_bones},), "
+                    f"got a batch of shape {shape_str(a.shape)}"
+                )
+        p = a.reshape(-1).copy()
+        outside = int(np.sum((p < self.lo) | (p > self.hi)))
+        if outside:
+            self.notes.append(f"angles0 had {outside} angle(s) outside the joint limits; they were clamped")
+        return self.project(p)
+
+    def project(self, p: np.ndarray) -> np.ndarray:
+        return np.clip(p, self.lo, self.hi)
+
+    def residual(self, p: np.ndarray) -> np.ndarray:
+        self.evaluations += 1
+        T = forward_kinematics(self.skeleton, p.reshape(-1, 3))
+        return (_tips(self.skeleton, T, self.idx) - self.targets).reshape(-1)
+
+    def energy(self, p: np.ndarray) -> float:
+        r = self.residual(p)
+        return float(r @ r)
+
+    def residual_and_jacobian(self, p: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        self.evaluations += 1
+        J, x = _analytic_jacobian(self.skeleton, p.reshape(-1, 3), self.idx, self.mask)
+        return (x - self.targets).reshape(-1), J
+
+    def blocked(self, p: np.ndarray, g: np.ndarray) -> np.ndarray:
+        """Angles that cannot move: locked (``min = max``), or at a limit with ``−g`` pointing out of the box."""
+        return (self.lo == self.hi) | ((p <= self.lo) & (g > 0)) | ((p >= self.hi) & (g < 0))
+
+    def out_of_reach(self) -> tuple[int, ...]:
+        """End points whose target lies farther from their chain's root head than the chain is long.
+
+        A root's head does not move (the root turns about it), and a child's head sits on its parent's
+        tip, so a tip can be at most the chain's total length from the root's head.
+        """
+        sk = self.skeleton
+        rest = np.asarray(sk.rest_transforms, dtype=float)
+        lengths = np.asarray(sk.lengths, dtype=float)
+        parents = np.asarray(sk.parents)
+        far = []
+        for i, b in enumerate(self.idx):
+            root = int(b)
+            while parents[root] >= 0:
+                root = int(parents[root])
+            reach = float(lengths[self.mask[i]].sum())
+            dist = float(np.linalg.norm(self.targets[i] - rest[root, :3, 3]))
+            if dist > reach * (1.0 + 1e-9):
+                far.append(i)
+        return tuple(far)
+
+    def result(
+        self,
+        method: str,
+        p: np.ndarray,
+        energies: list,
+        tol: float,
+        stop: str,
+        history: list | None,
+    ) -> IKResult:
+        sk = self.skeleton
+        r = self.residual(p).reshape(-1, 3)
+        converged = bool(energies[-1] < tol)
+        far = self.out_of_reach()
+        if converged:
+            msg = f"converged: energy {energies[-1]:.3g} < tol {tol:.3g} after {len(energies) - 1} iteration(s)"
+        else:
+            msg = f"not converged: {stop}; energy {energies[-1]:.3g} ≥ tol {tol:.3g}"
+            if far:
+                names = [sk.names[self.idx[i]] for i in far]
+                msg += (
+                    f". The target(s) of end point(s) {list(far)} (bone(s) {names}) are out of reach: farther "
+                    "from the chain's root than the chain is long; the result is the closest pose found"
+                )
+            else:
+                msg += (
+                    ". The targets may be out of reach (joint limits, or end points that pull against each "
+                    "other), or the solver stopped at a local minimum; the result is the closest pose found"
+                )
+        if self.notes:
+            msg += ". Note: " + "; ".join(self.notes)
+        return IKResult(
+            angles=p.reshape(sk.n_bones, 3).copy(),
+            energies=np.asarray(energies, dtype=float),
+            iterations=len(energies) - 1,
+            converged=converged,
+            method=method,
+            message=msg,
+            tips=r + self.targets,
+            tip_error=np.linalg.norm(r, axis=-1),
+            bones=self.idx.copy(),
+            targets=self.targets.copy(),
+            tol=tol,
+            out_of_reach=far,
+            history=None if history is None else np.asarray(history).reshape(-1, sk.n_bones, 3),
+            evaluations=self.evaluations,
+        )
+
+
+def _default_tol(prob: _Problem, tol: Any) -> float:
+    if tol is None:
+        return (DEFAULT_TOL_FACTOR * prob.length) ** 2
+    return _check_positive(tol, "tol")
+
+
+def projected_gradient_descent(
+    skeleton: Skeleton,
+    bones: Any,
+    targets: Any,
+    angles0: Any = None,
+    *,
+    max_iters: int = 2000,
+    tol: float | None = None,
+    step_tol: float = 1e-12,
+    max_step: float = DEFAULT_MAX_STEP,
+    max_halvings: int = 40,
+    keep_history: bool = False,
+) -> IKResult:
+    """The lecture's projected gradient descent: ``p ← proj(p − σ ∇E(p))``, ``σ`` from :func:`line_search`.
+
+    Each iteration computes ``∇E = Jᵀ · 2 (x − x_t)`` (analytic ``J``), then backtracks from a first
+    step that moves no angle by more than ``max_step`` radians, halving ``σ`` until
+    ``E(proj(p − σ ∇E)) < E(p)``. Components of ``∇E`` that push an angle already at a limit further
+    out are set to zero before the step is sized (clamping would undo them anyway), so a blocked angle
+    does not shrink the step of the others. The energy therefore never increases and every iterate
+    lies within the limits.
+
+    Stops when ``E < tol`` (converged; default ``tol = (1e-5 · length)²`` with ``length`` the total
+    length of the bones on the end points' chains, i.e. every end point within ``1e-5 · length``), when
+    no halving decreases ``E`` or the step moves no angle by more than ``step_tol`` radians (a
+    constrained minimum, or as close as floating point gets), or after ``max_iters`` iterations.
+
+    ``angles0`` ``(n, 3)`` or flat ``(3n,)``; ``None`` starts from ``skeleton.angles``. A start outside
+    the limits is clamped, and the result's message says so. Returns an :class:`IKResult` with the
+    energy of every iteration, the start included.
+    """
+    prob = _Problem.build(skeleton, bones, targets)
+    p = prob.start(angles0)
+    max_iters = _check_count(max_iters, "max_iters")
+    tol = _default_tol(prob, tol)
+    step_tol = _check_positive(step_tol, "step_tol", allow_zero=True)
+    max_step = _check_positive(max_step, "max_step")
+    max_halvings = _check_count(max_halvings, "max_halvings")
+    E = prob.energy(p)
+    energies, history = [E], ([p.copy()] if keep_history else None)
+    stop = f"reached max_iters = {max_iters}"
+    for _ in range(max_iters):
+        if E < tol:
+            break
+        r, J = prob.residual_and_jacobian(p)
+        g = 2.0 * (J.T @ r)
+        g[prob.blocked(p, g)] = 0.0
+        g_max = float(np.max(np.abs(g)))
+        if g_max == 0.0:
+            stop = (
+                "the projected gradient is zero: a stationary point of E within the limits (for example a "
+                "straight arm whose target lies along it); start from another pose"
+            )
+            break
+        sigma, p_new, E_new = _backtrack(prob.energy, prob.project, p, g, E, max_step / g_max, max_halvings)
+        if sigma == 0.0:
+            stop = f"no step decreased the energy after {max_halvings} halvings"
+            break
+        step = float(np.max(np.abs(p_new - p)))
+        p, E = p_new, E_new
+        energies.append(E)
+        if history is not None:
+            history.append(p.copy())
+        if step <= step_tol:
+            stop = f"the step fell below step_tol = {step_tol:.3g} rad"
+            break
+    return prob.result("gradient_descent", p, energies, tol, stop, history)
+
+
+def _free_step(J: np.ndarray, r: np.ndarray, free: np.ndarray, lam: float) -> np.ndarray:
+    """The (damped) Gauss–Newton step on the free angles, zero on the blocked ones.
+
+    ``Δ = −(JᵀJ + λ I)⁻¹ Jᵀ r`` on the free columns (``λ = 0``: the least-norm least-squares solution of
+    ``J Δ = −r``). With fewer residuals than unknowns the same step is ``−Jᵀ (J Jᵀ + λ I)⁻¹ r``.
+    """
+    delta = np.zeros(J.shape[1])
+    Jf = J[:, free]
+    if Jf.shape[1] == 0:
+        return delta
+    if lam == 0.0:
+        delta[free] = -np.linalg.lstsq(Jf, r, rcond=None)[0]
+    elif Jf.shape[0] < Jf.shape[1]:
+        delta[free] = -Jf.T @ np.linalg.solve(Jf @ Jf.T + lam * np.eye(Jf.shape[0]), r)
+    else:
+        delta[free] = -np.linalg.solve(Jf.T @ Jf + lam * np.eye(Jf.shape[1]), Jf.T @ r)
+    return delta
+
+
+def gauss_newton(
+    skeleton: Skeleton,
+    bones: Any,
+    targets: Any,
+    angles0: Any = None,
+    *,
+    max_iters: int = 100,
+    tol: float | None = None,
+    step_tol: float = 1e-12,
+    max_step: float = DEFAULT_MAX_STEP,
+    max_halvings: int = 40,
+    keep_history: bool = False,
+) -> IKResult:
+    """Projected Gauss–Newton with step halving.
+
+    Linearize ``x(p + Δ) ≈ x(p) + J Δ`` and take the least-norm ``Δ`` minimizing ``‖r + J Δ‖²``
+    (``r = x − x_t``; the arm is redundant, so ``JᵀJ`` is singular and the pseudo-inverse picks the
+    smallest step). Angles at a limit that the gradient pushes outwards are held fixed; the step is
+    shortened so that no angle moves by more than ``max_step`` radians, then clamped,
+    ``p ← proj(p + σ Δ)``, with ``σ = 1, ½, ¼, …`` halved until the energy decreases. If no halving
+    decreases it (at a singular pose, e.g. a stretched arm, ``Δ`` can be huge and nearly orthogonal to
+    the gradient), one projected gradient step with the :func:`line_search` rule is taken instead. So
+    the energy never increases and the limits always hold. Stopping rules and arguments as in
+    :func:`projected_gradient_descent`.
+    """
+    return _newton_like("gauss_newton", skeleton, bones, targets, angles0, max_iters, tol, step_tol,
+                        max_step, max_halvings, keep_history)
+
+
+def levenberg_marquardt(
+    skeleton: Skeleton,
+    bones: Any,
+    targets: Any,
+    angles0: Any = None,
+    *,
+    max_iters: int = 100,
+    tol: float | None = None,
+    step_tol: float = 1e-12,
+    max_step: float = DEFAULT_MAX_STEP,
+    max_halvings: int = 40,
+    keep_history: bool = False,
+) -> IKResult:
+    """Projected Levenberg–Marquardt: ``Δ = −(JᵀJ + λ I)⁻¹ Jᵀ r``, ``p ← proj(p + Δ)``, adaptive ``λ``.
+
+    Small ``λ`` is Gauss–Newton, large ``λ`` a short gradient-descent step (``Δ ≈ −∇E / 2λ``). A trial
+    is accepted only if it decreases the energy; then ``λ`` shrinks (×⅓). A rejected trial grows ``λ``
+    (×4) and tries again, up to ``max_halvings`` times per iteration (each growth at least halves the
+    step). ``λ`` starts at ``1e-3 · max diag(JᵀJ)``. As in :func:`gauss_newton`, angles blocked at a limit
+    are held, steps are capped at ``max_step`` radians, and every iterate is clamped to the limits, so
+    the energy never increases. Stopping rules and arguments as in :func:`projected_gradient_descent`.
+    """
+    return _newton_like("levenberg_marquardt", skeleton, bones, targets, angles0, max_iters, tol, step_tol,
+                        max_step, max_halvings, keep_history)
+
+
+def _newton_like(method, skeleton, bones, targets, angles0, max_iters, tol, step_tol, max_step, max_halvings,
+                 keep_history) -> IKResult:
+    prob = _Problem.build(skeleton, bones, targets)
+    p = prob.start(angles0)
+    max_iters = _check_count(max_iters, "max_iters")
+    tol = _default_tol(prob, tol)
+    step_tol = _check_positive(step_tol, "step_tol", allow_zero=True)
+    max_step = _check_positive(max_step, "max_step")
+    max_halvings = _check_count(max_halvings, "max_halvings")
+    E = prob.energy(p)
+    energies, history = [E], ([p.copy()] if keep_history else None)
+    stop = f"reached max_iters = {max_iters}"
+    lam = None
+    for _ in range(max_iters):
+        if E < tol:
+            break
+        r, J = prob.residual_and_jacobian(p)
+        g = 2.0 * (J.T @ r)
+        free = ~prob.blocked(p, g)
+        if not np.any(g[free]):
+            stop = (
+                "the projected gradient is zero: a stationary point of E within the limits (for example a "
+                "straight arm whose target lies along it); start from another pose"
+            )
+            break
+        accepted = False
+        if method == "gauss_newton":
+            delta = _free_step(J, r, free, 0.0)
+            big = float(np.max(np.abs(delta)))
+            if big > 0:
+                sigma, p_new, E_new = _backtrack(
+                    prob.energy, prob.project, p, -delta, E, min(1.0, max_step / big), max_halvings
+                )
+                accepted = sigma > 0
+            if not accepted:
+                # At a singular pose (a stretched arm) the Gauss–Newton step can be huge and almost
+                # orthogonal to the gradient; then fall back to a projected gradient step.
+                g_free = np.where(free, g, 0.0)
+                sigma, p_new, E_new = _backtrack(
+                    prob.energy, prob.project, p, g_free, E, max_step / float(np.max(np.abs(g_free))),
+                    max_halvings,
+                )
+                accepted = sigma > 0
+        else:
+            if lam is None:
+                lam_floor = 1e-12 * max(float(np.max(np.sum(J * J, axis=0))), 1e-300)
+                lam = 1e9 * lam_floor  # 1e-3 · max diag(JᵀJ)
+            for _h in range(max_halvings + 1):
+                delta = _free_step(J, r, free, lam)
+                big = float(np.max(np.abs(delta)))
+                if big > max_step:
+                    delta *= max_step / big
+                p_new = prob.project(p + delta)
+                E_new = prob.energy(p_new)
+                if E_new < E:
+                    accepted = True
+                    lam = max(lam / 3.0, lam_floor)
+                    break
+                lam *= 4.0
+        if not accepted:
+            stop = f"no step decreased the energy after {max_halvings} tries"
+            break
+        step = float(np.max(np.abs(p_new - p)))
+        p, E = p_new, E_new
+        energies.append(E)
+        if history is not None:
+            history.append(p.copy())
+        if step <= step_tol:
+            stop = f"the step fell below step_tol = {step_tol:.3g} rad"
+            break
+    return prob.result(method, p, energies, tol, stop, history)
+
+
+_SOLVERS = {
+    "gradient_descent": projected_gradient_descent,
+    "gauss_newton": gauss_newton,
+    "levenberg_marquardt": levenberg_marquardt,
+}
+
+
+def solve_ik(
+    skeleton: Skeleton,
+    bones: Any,
+    targets: Any,
+    angles0: Any = None,
+    *,
+    method: str = DEFAULT_METHOD,
+    max_iters: int | None = None,
+    tol: float | None = None,
+    keep_history: bool = False,
+    **options: Any,
+) -> IKResult:
+    """Solve ``min E(p)`` subject to the joint limits: put the tips of ``bones`` on ``targets``.
+
+    ``bones``: the ``k`` end-point bones (indices or names, see :func:`resolve_bones`);
+    ``targets`` ``(k, 3)`` (``(3,)`` when ``k = 1``); ``angles0`` ``(n, 3)`` or flat ``(3n,)``, radians,
+    the start (default ``skeleton.angles``; clamped to the limits with a note in the message if
+    outside). To track a moving target, pass the previous frame's ``result.angles`` as ``angles0``.
+
+    ``method`` is one of :data:`METHODS`:
+
+    * ``"gradient_descent"``: :func:`projected_gradient_descent`, the lecture's method
+      (default ``max_iters = 2000``);
+    * ``"gauss_newton"``: :func:`gauss_newton` (default ``max_iters = 100``);
+    * ``"levenberg_marquardt"`` (the default): :func:`levenberg_marquardt` (default ``max_iters = 100``).
+
+    All three keep every iterate within the joint limits and never increase the energy. The default is
+    Levenberg–Marquardt because it must bring a reachable target within ``1e-4`` of the arm's length
+    from a nearby start quickly and reliably: it does so in a few iterations (fast, like Gauss–Newton,
+    near a solution, and robust near singular, stretched poses). Gradient descent converges only
+    linearly at a rate set by the conditioning of ``J Jᵀ``; on a 4-joint arm it needs hundreds to
+    thousands of iterations for the same accuracy.
+
+    ``tol`` is the energy tolerance: converged means ``E < tol``; the default ``(1e-5 · length)²``,
+    with ``length`` the total length of the bones on the end points' chains, puts every end point
+    within ``1e-5 · length`` of its target. Other keyword ``options`` (``step_tol``, ``max_step``,
+    ``max_halvings``) go to the solver.
+
+    Returns an :class:`IKResult`. An unreachable target is no error: the solver stops at the closest
+    pose it finds, ``converged`` is ``False`` and the message says the target is out of reach
+    (``out_of_reach`` lists the end points whose target is farther from their chain's root than the
+    chain is long).
+    """
+    method = _check_method(method)
+    solver = _SOLVERS[method]
+    unknown = sorted(set(options) - {"step_tol", "max_step", "max_halvings"})
+    if unknown:
+        raise TypeError(
+            f"solve_ik got unexpected option(s) {unknown}; valid options are step_tol, max_step, max_halvings"
+        )
+    if max_iters is not None:
+        options["max_iters"] = max_iters
+    return solver(skeleton, bones, targets, angles0, tol=tol, keep_history=keep_history, **options)

@@ -1,0 +1,496 @@
+"""The interactive 3D view: an off-screen pyvista plotter whose frames go, as JPEG, into an ``ipywidgets.Image``.
+
+Why this design (``docs``/stack notes): pyvista's own Jupyter backends either need a second server (trame,
+dead once the kernel exits and awkward behind a URL prefix) or ship the whole scene to the page on every update
+(html: megabytes at 100k triangles). A rendered frame is ~30 KB of JPEG, travels over the widget comm like any
+widget value, and looks the same in JupyterLab, under nbval/nbconvert and behind JupyterHub/Binder.
+
+All rendering happens on the thread that built the view (the kernel's main thread), see ``_mainthread``.
+
+Mouse (through ``ipyevents`` on the image): drag = arcball orbit of the camera about its focal point
+(:mod:`coursekit.arcball`), wheel = zoom; :meth:`View.on_drag` routes drags to a notebook's own handler instead
+(e.g. to rotate an object with the arcball), shift-drag still orbits.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import base64
+import io
+import threading
+from typing import Any, Callable, Iterable, Sequence
+
+import numpy as np
+import pyvista as pv
+from PIL import Image as _PILImage
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkCommonCore import vtkUnsignedCharArray
+
+import ipywidgets as widgets
+
+from .._checks import as_float_array, check_vectors, shape_str
+from ._mainthread import Renderable
+from .scene import Piece
+
+__all__ = ["View", "pixels_to_normalized", "make_theme", "DEFAULT_DIRECTION", "DEFAULT_UP"]
+
+# The lecture's OpenGL example looks at the arm from gluLookAt(3, 4, 6, ...) with y up: the same here.
+DEFAULT_DIRECTION = (3.0, 4.0, 6.0)
+DEFAULT_UP = (0.0, 1.0, 0.0)
+VIEW_CSS_CLASS = "coursekit-view"  # the browser tests find the view as img.coursekit-view
+
+
+def make_theme(background: Any = "white", anti_aliasing: bool | str = False) -> pv.themes.Theme:
+    """The plotter theme of a :class:`View`: pyvista's document theme, anti-aliasing off unless asked.
+
+    A fresh theme (not the global one), so a user's ``pv.global_theme`` settings neither leak into the course
+    views nor get changed by them. ``anti_aliasing``: False (fast, the default), True/``"msaa"`` (4 samples),
+    ``"fxaa"`` or ``"ssaa"``. MSAA triples the cost of a frame with Mesa's software renderer.
+    """
+    theme = pv.themes.DocumentTheme()
+    theme.background = background
+    theme.multi_samples = 0
+    theme.anti_aliasing = None
+    theme.allow_empty_mesh = True  # an empty trajectory is a normal start
+    if anti_aliasing is True or anti_aliasing == "msaa":
+        theme.multi_samples = 4
+        theme.anti_aliasing = "msaa"
+    elif anti_aliasing in ("fxaa", "ssaa"):
+        theme.anti_aliasing = anti_aliasing
+    elif anti_aliasing not in (False, None):
+        raise ValueError(f"anti_aliasing must be False, True, 'msaa', 'fxaa' or 'ssaa', got {anti_aliasing!r}")
+    return theme
+
+
+def pixels_to_normalized(px: float, py: float, width: int, height: int) -> tuple[float, float]:
+    """Pixel coordinates (origin top left, y down) → the arcball's normalized coordinates (y up).
+
+    The unit circle is inscribed in the view's shorter side, centred on the view, so the ball stays round in a
+    wide view: ``x = (2 px − w) / s``, ``y = (h − 2 py) / s`` with ``s = min(w, h)``. A square view maps to
+    ``[−1, 1]²``.
+    """
+    s = float(min(width, height))
+    return (2.0 * px - width) / s, (height - 2.0 * py) / s
+
+
+def _size(size: Any) -> tuple[int, int]:
+    try:
+        w, h = size
+        w_i, h_i = int(w), int(h)
+    except (TypeError, ValueError):
+        raise ValueError(f"size must be (width, height) in pixels, got {size!r}") from None
+    if w_i != w or h_i != h or not (16 <= w_i <= 4096 and 16 <= h_i <= 4096):
+        raise ValueError(f"size must be two integers between 16 and 4096 (width, height), got {size!r}")
+    return w_i, h_i
+
+
+def _vec3(x: Any, name: str) -> np.ndarray:
+    v = check_vectors(x, name)
+    if v.shape != (3,):
+        raise ValueError(f"{name} must be one 3-vector, got shape {shape_str(v.shape)}")
+    return v
+
+
+class View(Renderable):
+    """A 3D view for a notebook: pieces, a camera, an image widget, mouse orbit and zoom.
+
+    ``View(*pieces, size=(600, 400))``; show it by ending a cell with ``view`` (or ``display(view.widget)``).
+    Change pieces with their ``update(...)`` methods; the view renders once per change on the kernel's main
+    thread and sends the frame to the page. :meth:`frame` returns the last frame as an ``(h, w, 3)`` uint8 array
+    for assertions.
+
+    Parameters: ``size`` (width, height) in pixels; ``background``; ``quality`` JPEG quality; ``anti_aliasing``
+    (see :func:`make_theme`); ``camera`` an initial ``(position, focal_point, up)``, default: frame the scene
+    from the lecture's ``gluLookAt(3, 4, 6, …)`` direction on the first render; ``interactive`` mouse orbit/zoom;
+    ``loop`` the asyncio loop of the main thread (default: the one running, as in a kernel cell).
+    """
+
+    def __init__(
+        self,
+        *pieces: Piece,
+        size: Sequence[int] = (600, 400),
+        background: Any = "white",
+        quality: int = 85,
+        anti_aliasing: bool | str = False,
+        camera: Any = None,
+        interactive: bool = True,
+        loop: asyncio.AbstractEventLoop | None = None,
+        static_fallback: bool = True,
+    ) -> None:
+        super().__init__(loop)
+        self.size = _size(size)
+        if not (isinstance(quality, (int, np.integer)) and 1 <= quality <= 100):
+            raise ValueError(f"quality must be an integer JPEG quality between 1 and 100, got {quality!r}")
+        self.quality = int(quality)
+        self.static_fallback = bool(static_fallback)
+        self.plotter = pv.Plotter(off_screen=True, window_size=list(self.size),
+                                  theme=make_theme(background, anti_aliasing))
+        self._render_window = self.plotter.render_window
+        self._renderer = self.plotter.renderer
+        self._pixels = vtkUnsignedCharArray()
+        self._frame: np.ndarray | None = None
+        self._jpeg: bytes = b""
+        self._camera_set = False
+        self._pieces: list[Piece] = []
+        self._drag_handler: Callable[[str, float, float], Any] | None = None
+        self._orbit_with_shift = True
+        self._drag: dict | None = None
+        self._events: list[dict] = []
+        self._events_scheduled = False
+        w, h = self.size
+        self.image = widgets.Image(format="jpeg", width=w, height=h,
+                                   layout=widgets.Layout(width=f"{w}px", height=f"{h}px"))
+        self.image.add_class(VIEW_CSS_CLASS)
+        self._dom_events: list = []
+        if interactive:
+            self._attach_mouse()
+        if camera is not None:
+            self.camera_position = camera
+        for piece in pieces:
+            self.add(piece)
+
+    # -- pieces -------------------------------------------------------------------------------------------
+    def add(self, piece: Piece) -> Piece:
+        """Add a piece (returns it, so ``bone = view.add(Bones(...))`` reads well)."""
+        if not isinstance(piece, Piece):
+            raise TypeError(f"piece must be a coursekit.viz piece (Bones, Frames, Mesh, ...), got {type(piece).__name__}")
+        self._require_open()
+        piece._attach(self)
+        self._pieces.append(piece)
+        self.invalidate()
+        return piece
+
+    def remove(self, piece: Piece) -> None:
+        if piece not in self._pieces:
+            raise ValueError("piece is not in this view")
+        piece._detach()
+        self._pieces.remove(piece)
+        self.invalidate()
+
+    @property
+    def pieces(self) -> tuple[Piece, ...]:
+        return tuple(self._pieces)
+
+    # -- camera -------------------------------------------------------------------------------------------
+    @property
+    def camera_position(self) -> tuple[tuple[float, float, float], ...]:
+        """``(position, focal_point, up)`` of the camera; set it to place the camera (no automatic framing then)."""
+        cam = self._renderer.GetActiveCamera()
+        return tuple(tuple(float(c) for c in v) for v in (cam.GetPosition(), cam.GetFocalPoint(), cam.GetViewUp()))
+
+    @camera_position.setter
+    def camera_position(self, value: Any) -> None:
+        try:
+            pos, focal, up = value
+        except (TypeError, ValueError):
+            raise ValueError("camera must be (position, focal_point, up), three 3-vectors") from None
+        pos, focal, up = _vec3(pos, "camera position"), _vec3(focal, "camera focal_point"), _vec3(up, "camera up")
+        if np.linalg.norm(pos - focal) < 1e-12:
+            raise ValueError("camera position and focal_point must differ")
+        if np.linalg.norm(np.cross(pos - focal, up)) < 1e-9 * np.linalg.norm(pos - focal) * max(np.linalg.norm(up), 1e-300):
+            raise ValueError("camera up must not be parallel to the viewing direction (or zero)")
+        cam = self._renderer.GetActiveCamera()
+        cam.SetPosition(*pos)
+        cam.SetFocalPoint(*focal)
+        cam.SetViewUp(*up)
+        cam.OrthogonalizeViewUp()
+        self._renderer.camera_set = True  # (reading plotter.camera would reset an unset camera)
+        self._camera_set = True
+        self.invalidate()
+
+    def reset_camera(self, direction: Any = None, up: Any = None, bounds: Sequence[float] | None = None) -> None:
+        """Frame the visible pieces (or ``bounds`` = (xmin, xmax, ymin, ymax, zmin, zmax)).
+
+        The camera looks at the centre from ``direction`` (default the lecture's (3, 4, 6)) with ``up`` (default y).
+        """
+        d = _vec3(DEFAULT_DIRECTION if direction is None else direction, "direction")
+        u = _vec3(DEFAULT_UP if up is None else up, "up")
+        if np.linalg.norm(d) < 1e-12:
+            raise ValueError("direction must be a nonzero vector (from the scene towards the camera)")
+        if np.linalg.norm(np.cross(d, u)) < 1e-9 * np.linalg.norm(d) * max(np.linalg.norm(u), 1e-300):
+            u = np.array([0.0, 0.0, 1.0]) if abs(d[2]) < 0.9 * np.linalg.norm(d) else np.array([1.0, 0.0, 0.0])
+        if bounds is None:
+            b = np.array(self._renderer.ComputeVisiblePropBounds(), dtype=float)
+            if not (np.all(np.isfinite(b)) and b[1] >= b[0] and b[3] >= b[2] and b[5] >= b[4]):
+                b = np.array([-1.0, 1.0, -1.0, 1.0, -1.0, 1.0])  # empty scene
+        else:
+            b = as_float_array(bounds, "bounds")
+            if b.shape != (6,) or b[1] < b[0] or b[3] < b[2] or b[5] < b[4]:
+                raise ValueError("bounds must be (xmin, xmax, ymin, ymax, zmin, zmax) with each min <= max")
+        centre = 0.5 * (b[0::2] + b[1::2])
+        if np.all(b[1::2] - b[0::2] < 1e-12):
+            b = np.array([c + s for c in centre for s in (-0.5, 0.5)])
+        cam = self._renderer.GetActiveCamera()
+        cam.SetFocalPoint(*centre)
+        cam.SetPosition(*(centre + d / np.linalg.norm(d)))
+        cam.SetViewUp(*u)
+        self._renderer.ResetCamera(*b)
+        cam.OrthogonalizeViewUp()
+        self._renderer.camera_set = True  # (reading plotter.camera would reset an unset camera)
+        self._camera_set = True
+        self.invalidate()
+
+    def camera_basis(self) -> np.ndarray:
+        """The camera's axes in world coordinates as the columns of a 3×3 matrix ``C = [right, up, back]``.
+
+        A vector ``v`` in view coordinates (x right, y up, z towards the viewer: the arcball's frame) is
+        ``C @ v`` in the world; a rotation ``R_view`` of the arcball is ``C R_view Cᵀ`` in the world.
+        """
+        cam = self._renderer.GetActiveCamera()
+        pos, focal = np.array(cam.GetPosition()), np.array(cam.GetFocalPoint())
+        back = pos - focal
+        back /= np.linalg.norm(back)
+        up = np.array(cam.GetViewUp(), dtype=float)
+        right = np.cross(up, back)
+        right /= np.linalg.norm(right)
+        up = np.cross(back, right)
+        return np.stack([right, up, back], axis=1)
+
+    def orbit(self, R_view: Any) -> None:
+        """Turn the scene by the rotation ``R_view`` (3×3 or 4×4, in view coordinates) about the focal point.
+
+        The camera moves by the inverse rotation, so the scene appears to turn by ``R_view`` (what an arcball drag
+        asks for); the distance to the focal point is kept.
+        """
+        R = as_float_array(R_view, "R_view")
+        if R.shape == (4, 4):
+            R = R[:3, :3]
+        if R.shape != (3, 3):
+            raise ValueError(f"R_view must have shape (3, 3) or (4, 4), got shape {shape_str(R.shape)}")
+        self._orbit_from(self.camera_position, self.camera_basis(), R)
+
+    def _orbit_from(self, start: tuple, C: np.ndarray, R_view: np.ndarray) -> None:
+        pos0, focal, up0 = (np.asarray(v, dtype=float) for v in start)
+        R_world = C @ R_view @ C.T
+        cam = self._renderer.GetActiveCamera()
+        cam.SetPosition(*(focal + R_world.T @ (pos0 - focal)))
+        cam.SetViewUp(*(R_world.T @ up0))
+        cam.OrthogonalizeViewUp()
+        self._renderer.camera_set = True  # (reading plotter.camera would reset an unset camera)
+        self._camera_set = True
+        self.invalidate()
+
+    def zoom(self, factor: float) -> None:
+        """Move the camera towards the focal point by ``factor`` (> 1 closer, < 1 farther)."""
+        f = float(as_float_array(factor, "factor"))
+        if not f > 0:
+            raise ValueError(f"factor must be > 0, got {factor!r}")
+        cam = self._renderer.GetActiveCamera()
+        if cam.GetParallelProjection():
+            cam.Zoom(f)
+        else:
+            cam.Dolly(f)
+        self._camera_set = True
+        self.invalidate()
+
+    # -- rendering ----------------------------------------------------------------------------------------
+    def _require_open(self) -> None:
+        if self._closed:
+            raise RuntimeError("this View is closed")
+
+    def _render_now(self) -> None:
+        """Render, read the frame back, encode it, send it to the widget. Main thread only."""
+        if not self._main.is_current():  # never touch the GL context from another thread
+            self.invalidate()
+            return
+        if self._closed:
+            return
+        if not self._camera_set:
+            self.reset_camera()
+        self._dirty = False
+        self._renderer.ResetCameraClippingRange()
+        rw = self._render_window
+        rw.Render()
+        w, h = rw.GetSize()
+        rw.GetPixelData(0, 0, w - 1, h - 1, 1, self._pixels, 0)
+        # VTK's rows run bottom-up: flip into a fresh contiguous array (the one copy, ~0.1 ms at 600×400)
+        frame = np.ascontiguousarray(vtk_to_numpy(self._pixels).reshape(h, w, 3)[::-1])
+        buf = io.BytesIO()
+        _PILImage.fromarray(frame).save(buf, format="JPEG", quality=self.quality)
+        self._frame = frame
+        self._jpeg = buf.getvalue()
+        self.render_count += 1
+        self.image.value = self._jpeg
+
+    def frame(self) -> np.ndarray:
+        """The current frame as an ``(height, width, 3)`` uint8 RGB array (rendered first if anything changed).
+
+        Off the main thread it returns the last rendered frame (rendering there is not allowed).
+        """
+        self._require_open()
+        if self._main.is_current() and (self._dirty or self._frame is None) and not self._hold_depth:
+            self._render_now()
+        if self._frame is None:
+            raise RuntimeError("no frame yet: the view has not rendered (call view.frame() on the main thread)")
+        return self._frame.copy()
+
+    @property
+    def jpeg(self) -> bytes:
+        """The last frame as sent to the page (JPEG bytes)."""
+        return self._jpeg
+
+    @property
+    def widget(self) -> widgets.Image:
+        """The ``ipywidgets.Image`` showing the view (put it in an HBox/VBox with controls)."""
+        return self.image
+
+    # -- mouse --------------------------------------------------------------------------------------------
+    def _attach_mouse(self) -> None:
+        from ipyevents import Event
+
+        # press/release/wheel unthrottled (a lost mouseup would leave a drag stuck); default actions prevented
+        # so the browser neither starts dragging the <img> nor scrolls the page on the wheel.
+        buttons = Event(source=self.image, watched_events=["mousedown", "mouseup", "mouseleave", "wheel"],
+                        prevent_default_action=True)
+        moves = Event(source=self.image, watched_events=["mousemove"], wait=40, throttle_or_debounce="throttle")
+        buttons.on_dom_event(self.handle_dom_event)
+        moves.on_dom_event(self.handle_dom_event)
+        self._dom_events = [buttons, moves]
+
+    def on_drag(self, callback: Callable[[str, float, float], Any] | None, *, orbit_with_shift: bool = True) -> None:
+        """Route left-button drags to ``callback(phase, x, y)`` instead of orbiting the camera.
+
+        ``phase`` is ``"press"``, ``"drag"`` or ``"release"``; ``x, y`` are the arcball's normalized coordinates
+        (:func:`pixels_to_normalized`: y up, unit circle inscribed in the view). The callback runs on the main
+        thread and may update pieces; the view renders once after it. With ``orbit_with_shift`` a shift-drag
+        still orbits the camera. ``on_drag(None)`` restores orbiting.
+        """
+        if callback is not None and not callable(callback):
+            raise TypeError(f"callback must be callable(phase, x, y) or None, got {type(callback).__name__}")
+        self._drag_handler = callback
+        self._orbit_with_shift = bool(orbit_with_shift)
+
+    def handle_dom_event(self, event: dict) -> None:
+        """Take one ipyevents mouse event (any thread); it is handled on the main thread, moves coalesced."""
+        with self._lock:
+            self._events.append(dict(event))
+            if self._events_scheduled:
+                return
+            self._events_scheduled = True
+        if self._main.is_current():
+            self._process_events()
+        else:
+            self._queue_process()
+
+    def _queue_process(self) -> None:
+        if not self._main.call_later_on_main(self._process_events):
+            with self._lock:
+                self._events_scheduled = False
+                self._events.clear()
+
+    def _process_events(self) -> None:
+        with self._lock:
+            events, self._events = self._events, []
+            self._events_scheduled = False
+        if self._closed or not events:
+            return
+        # Only the last of a run of mouse moves matters (an arcball drag depends on the press point and the
+        # current point only), so a burst of moves costs one rotation and one render.
+        kept = [e for i, e in enumerate(events)
+                if not (e.get("type") == "mousemove" and i + 1 < len(events) and events[i + 1].get("type") == "mousemove")]
+        with self.hold():
+            for event in kept:
+                self._handle_one(event)
+
+    def _event_xy(self, event: dict) -> tuple[float, float]:
+        w, h = self.size
+        if "dataX" in event and "dataY" in event:  # image pixels (ipyevents scales for a resized <img>)
+            px, py = float(event["dataX"]), float(event["dataY"])
+        else:
+            bw = float(event.get("boundingRectWidth") or w)
+            bh = float(event.get("boundingRectHeight") or h)
+            px = float(event.get("relativeX", w / 2)) * w / bw
+            py = float(event.get("relativeY", h / 2)) * h / bh
+        return pixels_to_normalized(px, py, w, h)
+
+    def _handle_one(self, event: dict) -> None:
+        kind = event.get("type")
+        if kind == "wheel":
+            dy = float(event.get("deltaY", 0.0))
+            scale = {1: 33.0, 2: 400.0}.get(int(event.get("deltaMode", 0) or 0), 1.0)  # lines, pages → pixels
+            self.zoom(float(np.clip(1.1 ** (-dy * scale / 100.0), 0.5, 2.0)))
+            return
+        if kind == "mousedown":
+            if int(event.get("button", 0) or 0) != 0:
+                return
+            x, y = self._event_xy(event)
+            custom = self._drag_handler is not None and not (self._orbit_with_shift and event.get("shiftKey"))
+            if custom:
+                self._drag = {"mode": "custom"}
+                self._drag_handler("press", x, y)
+                self.request_render()
+            else:
+                self._drag = {"mode": "orbit", "p0": (x, y), "start": self.camera_position, "C": self.camera_basis()}
+            return
+        if self._drag is None:
+            return
+        if kind == "mousemove" and int(event.get("buttons", 1) or 0) & 1 == 0:
+            kind = "mouseup"  # released outside the view: end the drag where the mouse now is
+        if kind in ("mousemove", "mouseup", "mouseleave"):
+            x, y = self._event_xy(event)
+            drag = self._drag
+            if drag["mode"] == "custom":
+                self._drag_handler("drag" if kind == "mousemove" else "release", x, y)
+                self.request_render()
+            else:
+                self._orbit_drag(drag, x, y)
+            if kind != "mousemove":
+                self._drag = None
+
+    def _orbit_drag(self, drag: dict, x: float, y: float) -> None:
+        from coursekit import arcball, quaternions
+
+        p0 = arcball.project_to_sphere(*drag["p0"])
+        p1 = arcball.project_to_sphere(x, y)
+        R_view = quaternions.to_matrix(arcball.arcball_rotation(p0, p1))[:3, :3]
+        self._orbit_from(drag["start"], drag["C"], R_view)
+
+    # -- display and lifetime -----------------------------------------------------------------------------
+    def _repr_mimebundle_(self, include: Any = None, exclude: Any = None) -> dict:
+        if not self._closed and self._main.is_current() and (self._dirty or self._frame is None):
+            self._render_now()
+        data = self.image._repr_mimebundle_(include=include, exclude=exclude) or {}
+        data = dict(data)
+        data["text/plain"] = repr(self)
+        if self.static_fallback and self._jpeg:
+            # a picture for renderers without the widget manager (nbconvert HTML, GitHub)
+            data["image/jpeg"] = base64.b64encode(self._jpeg).decode("ascii")
+        return data
+
+    def __repr__(self) -> str:
+        state = "closed" if self._closed else f"{len(self._pieces)} pieces"
+        return f"View({self.size[0]}x{self.size[1]}, {state})"
+
+    def close(self) -> None:
+        """Release the plotter (its GL context) and close the widgets. Safe to call twice."""
+        if self._closed:
+            return
+        self._closed = True
+        for ev in self._dom_events:
+            ev.close()
+        self._dom_events = []
+        self.image.close()
+        plotter, self.plotter = self.plotter, None
+        self._render_window = self._renderer = None
+        for piece in self._pieces:
+            piece._view = None
+            piece._actors = []
+        self._pieces = []
+        if plotter is None:
+            return
+        if self._main.is_current():
+            plotter.close()
+        else:  # the GL context must be released on its own thread
+            self._main.call_later_on_main(plotter.close)
+
+    def __enter__(self) -> "View":
+        return self
+
+    def __exit__(self, *exc: Any) -> None:
+        self.close()
+
+    def __del__(self) -> None:
+        try:
+            self.close()
+        except Exception:  # interpreter shutdown: nothing sensible left to do
+            pass

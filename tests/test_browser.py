@@ -1,0 +1,353 @@
+"""Real-browser tests: every course notebook, run in a live JupyterLab driven by headless Chromium.
+
+What only a real browser shows: JupyterLab 4.6 + ipykernel 7 deliver widget messages, and so every slider
+callback, on a kernel *subshell thread*; a view that renders with VTK on that thread gets black or noise
+frames with no error (nbval and nbconvert never show this).  So for each notebook in notebooks/ these tests
+run all cells in Lab (default settings, comms over subshells on), check that no cell shows an error, check
+that each 3D view (``img.coursekit-view``) shows a plausible frame, drag the slider next to it, and check that
+a new, different, plausible frame arrives.
+
+Run:  .venv/bin/pytest -m browser tests/test_browser.py
+Needs Debian's chromium (apt-get install -y chromium) and the playwright package; without them the browser
+tests skip, except under CI=true where they fail.  Screenshots: test-artifacts/browser/<notebook>/.
+
+The harness tests itself on notebooks it generates (``DEMO_*``): a correct view (renders on the main thread)
+must pass, and the same view rendering on the callback thread must be caught.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import sys
+from pathlib import Path
+
+import nbformat
+import numpy as np
+import pytest
+
+import _lab
+
+REPO = Path(__file__).resolve().parents[1]
+NOTEBOOKS = Path(os.environ.get("COURSEKIT_NOTEBOOKS_DIR", REPO / "notebooks"))  # override: try other notebooks
+ARTIFACTS = REPO / "test-artifacts" / "browser"
+NOTEBOOK_GLOB = "[0-9][0-9]_*.ipynb"
+# Notebooks that have no 3D view: only "all cells run without error" is checked.  A notebook can also say so
+# itself with metadata {"coursekit": {"expect_view": false}}.
+NOTEBOOKS_WITHOUT_VIEW = {"00_start_here.ipynb"}
+PREFIX = "/user/student/"  # as JupyterHub serves a user's server
+
+COURSE_NOTEBOOKS = sorted(p.name for p in NOTEBOOKS.glob(NOTEBOOK_GLOB))
+
+# ----------------------------------------------------------------------------------------------------------
+# The harness's own demo notebooks: an ipywidgets.Image with class coursekit-view showing a pyvista frame of a
+# sphere whose x position follows a FloatSlider.  DEMO_GOOD hands rendering to the main thread's event loop;
+# DEMO_BROKEN renders in the observer, i.e. on the comm's subshell thread.
+# ----------------------------------------------------------------------------------------------------------
+DEMO_GOOD = "_harness_demo.ipynb"
+DEMO_BROKEN = "_harness_demo_callback_thread.ipynb"
+
+_DEMO_SETUP = """\
+import os, sys
+os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
+# The kernel must be the project's interpreter, with coursekit importable.
+assert sys.prefix == {prefix!r}, sys.prefix
+import coursekit
+print("kernel:", sys.executable)
+"""
+
+_DEMO_VIEW = """\
+import asyncio, io, threading
+import ipywidgets as W
+import pyvista as pv
+from PIL import Image
+
+pv.OFF_SCREEN = True
+pv.global_theme.multi_samples = 0
+plotter = pv.Plotter(off_screen=True, window_size=(480, 320))
+plotter.set_background("white")
+plotter.add_mesh(pv.Plane(center=(0, 0, -0.6), i_size=4, j_size=3), color="lightsteelblue")
+actor = plotter.add_mesh(pv.Sphere(radius=0.5), color="tomato", smooth_shading=True)
+plotter.camera_position = [(0, -5, 2), (0, 0, 0), (0, 0, 1)]
+
+def frame():
+    plotter.render()  # screenshot() alone would return the previous frame
+    buf = io.BytesIO()
+    Image.fromarray(plotter.screenshot(return_img=True)).save(buf, "JPEG", quality=85)
+    return buf.getvalue()
+
+view = W.Image(value=frame(), format="jpeg", width=480, height=320)
+view.add_class("coursekit-view")
+slider = W.FloatSlider(value=0.0, min=-1.2, max=1.2, step=0.01, description="x")
+threads = W.Label("callback thread: (slider not moved yet)")
+threads.add_class("coursekit-demo-threads")
+
+def update(x):
+    actor.position = (x, 0, 0)
+    view.value = frame()
+    threads.value = (f"callback thread: {{cb}}; rendered on: {{threading.current_thread().name}}")
+
+{observer}
+W.VBox([slider, view, threads])
+"""
+
+_OBSERVER_GOOD = """\
+loop = asyncio.get_event_loop()  # captured on the main thread
+
+def on_slider(change):
+    global cb
+    cb = threading.current_thread().name
+    loop.call_soon_threadsafe(update, change["new"])  # render on the thread that owns the GL context
+
+slider.observe(on_slider, names="value")"""
+
+_OBSERVER_BROKEN = """\
+def on_slider(change):
+    global cb
+    cb = threading.current_thread().name
+    update(change["new"])  # WRONG on purpose: renders on the comm's subshell thread
+
+slider.observe(on_slider, names="value")"""
+
+
+def demo_notebook(broken: bool) -> nbformat.NotebookNode:
+    nb = nbformat.v4.new_notebook()
+    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3 (ipykernel)", "language": "python"}
+    nb.metadata["language_info"] = {"name": "python"}
+    nb.cells = [
+        nbformat.v4.new_markdown_cell("# Harness demo: a pyvista frame in an ipywidgets.Image"),
+        nbformat.v4.new_code_cell(_DEMO_SETUP.format(prefix=sys.prefix)),
+        nbformat.v4.new_code_cell(_DEMO_VIEW.format(observer=_OBSERVER_BROKEN if broken else _OBSERVER_GOOD)),
+        nbformat.v4.new_code_cell('print("after the view")'),
+    ]
+    return nb
+
+
+def expects_view(path: Path) -> bool:
+    meta = nbformat.read(path, as_version=4).metadata.get("coursekit", {})
+    if "expect_view" in meta:
+        return bool(meta["expect_view"])
+    return path.name not in NOTEBOOKS_WITHOUT_VIEW
+
+
+# ----------------------------------------------------------------------------------------------------------
+# Fixtures
+# ----------------------------------------------------------------------------------------------------------
+def _require_browser():
+    reason = _lab.browser_unavailable_reason()
+    if reason is None:
+        return
+    if os.environ.get("CI", "").lower() == "true":
+        pytest.fail(f"browser tests cannot run under CI: {reason}", pytrace=False)
+    pytest.skip(f"browser tests skipped: {reason}")
+
+
+@pytest.fixture(scope="session")
+def chromium():
+    _require_browser()
+    from playwright.sync_api import sync_playwright
+
+    with sync_playwright() as p:
+        browser = _lab.launch_chromium(p)
+        try:
+            yield browser
+        finally:
+            browser.close()
+
+
+def _serve(tmp_path_factory, base_url):
+    _require_browser()
+    tag = "prefix" if base_url != "/" else "root"
+    root = tmp_path_factory.mktemp(f"lab-{tag}-notebooks")
+    _lab.copy_notebooks(NOTEBOOKS, root, NOTEBOOK_GLOB)
+    for name, broken in ((DEMO_GOOD, False), (DEMO_BROKEN, True)):
+        nbformat.write(demo_notebook(broken), root / name)
+    server = _lab.LabServer(root, tmp_path_factory.mktemp(f"lab-{tag}-home"), base_url=base_url)
+    server.start()
+    try:
+        yield server
+    finally:
+        server.stop()
+        ARTIFACTS.mkdir(parents=True, exist_ok=True)
+        (ARTIFACTS / f"jupyterlab-{tag}.log").write_text(server.log_path.read_text("utf-8", "replace"))
+
+
+@pytest.fixture(scope="session")
+def lab(tmp_path_factory):
+    """JupyterLab at / serving a temp copy of notebooks/ plus the demo notebooks."""
+    yield from _serve(tmp_path_factory, "/")
+
+
+@pytest.fixture(scope="session")
+def lab_prefix(tmp_path_factory):
+    """The same under JupyterHub's kind of URL prefix /user/student/."""
+    yield from _serve(tmp_path_factory, PREFIX)
+
+
+def _page(chromium, server):
+    context = chromium.new_context(viewport={"width": 1280, "height": 1000})
+    page = context.new_page()
+    try:
+        yield page
+    finally:
+        context.close()
+        server.shutdown_kernels()  # free the cores for the next notebook
+
+
+@pytest.fixture
+def page(chromium, lab):
+    yield from _page(chromium, lab)
+
+
+@pytest.fixture
+def page_prefix(chromium, lab_prefix):
+    yield from _page(chromium, lab_prefix)
+
+
+# ----------------------------------------------------------------------------------------------------------
+# Frame checks on synthetic images (no browser): the plausibility test must be able to fail
+# ----------------------------------------------------------------------------------------------------------
+def _scene(h=120, w=180, cx=90.0, bg=(255, 255, 255)):
+    """A rendered-looking frame: plain background, a shaded disc on a ground band."""
+    yy, xx = np.mgrid[0:h, 0:w].astype(float)
+    img = np.empty((h, w, 3))
+    img[:] = bg
+    ground = yy > 0.7 * h
+    img[ground & (xx > 0.2 * w) & (xx < 0.8 * w)] = (176, 196, 222)
+    r2 = (xx - cx) ** 2 + (yy - 0.5 * h) ** 2
+    disc = r2 < (0.2 * h) ** 2
+    shade = 1.0 - 0.5 * np.sqrt(r2 / (0.2 * h) ** 2)
+    img[disc] = np.array([255, 99, 71]) * shade[disc, None]
+    return img.clip(0, 255).astype(np.uint8)
+
+
+def test_frame_check_accepts_rendered_scenes(rng):
+    assert _lab.frame_problems(_scene()) == []
+    assert _lab.frame_problems(_scene(bg=(76, 76, 76))) == []  # pyvista's default dark-grey background
+    noisy = (_scene().astype(float) + rng.normal(0, 3, (120, 180, 3))).clip(0, 255).astype(np.uint8)
+    assert _lab.frame_problems(noisy) == []  # JPEG-like small noise is fine
+
+
+@pytest.mark.parametrize(
+    "kind, reason",
+    [
+        ("black", "black"),
+        ("nearly_black", "black"),
+        ("uniform", "uniform"),
+        ("noise", "noise"),
+        ("hstripes", "noise"),
+        ("vstripes", "noise"),
+        ("background_only", "uniform"),
+        ("speckled_background", "empty"),
+        ("black_with_stripe_rows", "noise"),
+    ],
+)
+def test_frame_check_rejects(kind, reason, rng):
+    h, w = 120, 180
+    if kind == "black":
+        img = np.zeros((h, w, 3), np.uint8)
+    elif kind == "nearly_black":
+        img = rng.integers(0, 6, (h, w, 3)).astype(np.uint8)
+    elif kind == "uniform":
+        img = np.full((h, w, 3), 128, np.uint8)
+    elif kind == "noise":
+        img = rng.integers(0, 256, (h, w, 3)).astype(np.uint8)
+    elif kind == "hstripes":
+        img = np.repeat(rng.integers(0, 256, (h, 1, 3)), w, axis=1).astype(np.uint8)
+    elif kind == "vstripes":
+        img = np.repeat(rng.integers(0, 256, (1, w, 3)), h, axis=0).astype(np.uint8)
+    elif kind == "background_only":
+        img = np.full((h, w, 3), 255, np.uint8)
+    elif kind == "speckled_background":  # a few isolated specks on a white background: no object
+        img = np.full((h, w, 3), 255, np.uint8)
+        img[rng.integers(0, h, 20), rng.integers(0, w, 20)] = 0
+    else:  # what a GL context used from the wrong thread gave here: black, a few rows of pixel noise
+        img = np.zeros((h, w, 3), np.uint8)
+        img[:6] = rng.integers(0, 256, (6, w, 3))
+    problems = _lab.frame_problems(img)
+    assert any(p.startswith(reason) for p in problems), problems
+
+
+def test_frame_check_accepts_wireframe_scene():
+    img = _scene()
+    img[84:, 36:144:6] = 0  # mesh edges drawn every 6 px over the ground band
+    img[84::6, 36:144] = 0
+    assert _lab.frame_problems(img) == []
+
+
+DATA = Path(__file__).parent / "data"
+
+
+def test_frame_check_on_frames_captured_in_lab():
+    """Frames the demo view produced in JupyterLab: rendered on the main thread (good) and on the comm's
+    subshell thread (black with stripes of noise: the trap this harness exists for)."""
+    good = _lab.decode_image((DATA / "frame_rendered_on_main_thread.jpg").read_bytes())
+    bad = _lab.decode_image((DATA / "frame_rendered_on_subshell.jpg").read_bytes())
+    assert _lab.frame_problems(good) == []
+    assert any(p.startswith("noise") for p in _lab.frame_problems(bad))
+    assert _lab.frame_change_problems(good, bad)[0].startswith("black")
+    assert _lab.frame_change_problems(good, _scene(h=320, w=480)) == []
+
+
+def test_frames_differ():
+    a, b = _scene(cx=90.0), _scene(cx=110.0)
+    assert _lab.frames_differ(a, b)[0]
+    assert not _lab.frames_differ(a, a.copy())[0]
+    assert _lab.frames_differ(a, a[:, :-1])[0]
+
+
+def test_frame_stats_rejects_bad_shape():
+    with pytest.raises(ValueError, match="frame must be"):
+        _lab.frame_stats(np.zeros((4, 4)))
+
+
+# ----------------------------------------------------------------------------------------------------------
+# Browser tests
+# ----------------------------------------------------------------------------------------------------------
+@pytest.mark.browser
+def test_lab_setup(lab):
+    """The server runs the project's interpreter and keeps Lab's default comms-over-subshells setting."""
+    spec = lab.api("GET", "api/kernelspecs")["kernelspecs"]["python3"]["spec"]
+    assert spec["argv"][0] == sys.executable
+    settings = lab.api("GET", "lab/api/settings/@jupyterlab/apputils-extension:kernels-settings")
+    mode = settings.get("settings", {}).get("commsOverSubshells", "perCommTarget")
+    assert mode != "disabled", "Lab runs comms on the main thread: the subshell trap would go unnoticed"
+
+
+@pytest.mark.browser
+def test_harness_demo_notebook(page, lab):
+    """The stack works end to end on the harness's own notebook, and the slider callback ran off the main
+    thread (so the subshell path really was exercised) while the frame was rendered on the main thread."""
+    report = _lab.exercise_notebook(page, lab, DEMO_GOOD, expect_view=True, artifacts=ARTIFACTS / "demo")
+    assert report["n_dragged"] == 1
+    label = page.locator(".coursekit-demo-threads").inner_text()
+    cb, rendered = (part.split(":", 1)[1].strip() for part in label.split(";"))
+    assert cb != "MainThread", f"slider callback ran on the main thread ({label}): comms are not on subshells"
+    assert rendered == "MainThread", label
+
+
+@pytest.mark.browser
+def test_harness_detects_callback_thread_rendering(page, lab):
+    """The same view rendering on the comm's subshell thread must be flagged (black or noise frames)."""
+    with pytest.raises(AssertionError, match=r"after moving the slider .* is implausible") as info:
+        _lab.exercise_notebook(page, lab, DEMO_BROKEN, expect_view=True, artifacts=ARTIFACTS / "demo-broken")
+    print(info.value)
+
+
+@pytest.mark.browser
+@pytest.mark.parametrize("notebook", COURSE_NOTEBOOKS)
+def test_notebook_in_lab(notebook, page, lab):
+    _lab.exercise_notebook(page, lab, notebook, expect_view=expects_view(NOTEBOOKS / notebook),
+                           artifacts=ARTIFACTS / Path(notebook).stem)
+
+
+# Under the URL prefix: the first course notebook with a 3D view, or the demo while there is none.
+_PREFIX_NOTEBOOK = next((n for n in COURSE_NOTEBOOKS if expects_view(NOTEBOOKS / n)), DEMO_GOOD)
+
+
+@pytest.mark.browser
+def test_notebook_under_url_prefix(page_prefix, lab_prefix):
+    assert lab_prefix.url.endswith(PREFIX)
+    _lab.exercise_notebook(page_prefix, lab_prefix, _PREFIX_NOTEBOOK, expect_view=True,
+                           artifacts=ARTIFACTS / (Path(_PREFIX_NOTEBOOK).stem + "-prefix"))
+    assert page_prefix.url.startswith(lab_prefix.url), page_prefix.url
