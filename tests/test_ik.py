@@ -174,9 +174,12 @@ def test_jacobian_of_the_two_part_arm_closed_form():
     s1, c1, s12, c12 = math.sin(a1), math.cos(a1), math.sin(a1 + a2), math.cos(a1 + a2)
     np.testing.assert_allclose(J[:, 1], [-2 * s1 - s12, 2 * c1 + c12, 0.0], atol=1e-12)
     np.testing.assert_allclose(J[:, 4], [-s12, c12, 0.0], atol=1e-12)
-    # the twist θ1 of bone 1 turns about its own axis: its tip does not move; θ1 of bone 0 lifts it off the plane
+    # the twist θ1 of bone 1 turns about its own axis: its tip does not move
     np.testing.assert_allclose(J[:, 3], 0.0, atol=1e-12)
-    np.testing.assert_allclose(J[:, 0], [0.0, 0.0, 2 * s1 + s12], atol=1e-12)
+    # θ1 of bone 0 (applied before the bend) turns about the bent bone's axis (c1, s1, 0), θ3 (applied
+    # after it) about the world x axis: ω × tip lifts the tip off the plane by c1·y − s1·x = sin a2, and y
+    np.testing.assert_allclose(J[:, 0], [0.0, 0.0, math.sin(a2)], atol=1e-12)
+    np.testing.assert_allclose(J[:, 2], [0.0, 0.0, 2 * s1 + s12], atol=1e-12)
     # end point arm1 depends on bone 0 only
     J1 = ik.jacobian(arm, angles, ["arm1"])
     np.testing.assert_allclose(J1[:, 1], [-2 * s1, 2 * c1, 0.0], atol=1e-12)
