@@ -125,12 +125,8 @@ class Skeleton:
     order: np.ndarray = field(init=False)
     children: tuple[tuple[int, ...], ...] = field(init=False)
     depth: np.ndarray = field(init=False)
-    _levels: tuple[np.ndarray, ...] = field(init=False)
     _rest_inv: np.ndarray = field(init=False)
-    _relative_rest: tuple[np.ndarray, np.ndarray] = field(init=False)
-    _rest_R_t: np.ndarray = field(init=False)
-    _rest_h: np.ndarray = field(init=False)
-    _level_parents: tuple[np.ndarray, ...] = field(init=False)
+    _plan: "_FKPlan" = field(init=False)
 
     # ------------------------------------------------------------------ construction and validation
     def __post_init__(self) -> None:
@@ -208,7 +204,6 @@ class Skeleton:
         for i in order:
             if parents[i] >= 0:
                 children[parents[i]].append(int(i))
-        levels = tuple(_readonly(order[depth[order] == d]) for d in range(int(depth.max()) + 1))
 
         connected = bool(self.connected)
         if connected:
@@ -224,13 +219,8 @@ class Skeleton:
         set_(self, "order", _readonly(order))
         set_(self, "depth", _readonly(depth))
         set_(self, "children", tuple(tuple(c) for c in children))
-        set_(self, "_levels", levels)
         set_(self, "_rest_inv", _readonly(rigid_inverse(rest)))
-        set_(self, "_relative_rest", _relative_rest(parents, rest))
-        # Rest data laid out for _posed_frames: matrix axes first, a broadcast axis for the poses.
-        set_(self, "_rest_R_t", _readonly(rest[:, :3, :3].transpose(2, 1, 0)[..., None]))  # R̂_iᵀ, (3, 3, n, 1)
-        set_(self, "_rest_h", _readonly(rest[:, :3, 3].T[..., None]))  # ĥ_i, (3, n, 1)
-        set_(self, "_level_parents", tuple(_readonly(parents[lv]) for lv in levels))
+        set_(self, "_plan", _FKPlan.build(parents, rest, lengths, order, depth))
 
     # ------------------------------------------------------------------ derived quantities
     @property
@@ -366,7 +356,8 @@ def _check_parents(parents: Any) -> np.ndarray:
         raise ValueError("parents is empty: a skeleton needs at least one bone")
     if arr.dtype.kind == "f":
         if not np.isfinite(arr).all():
-            raise ValueError("parents must be integer indices, got NaN or inf")
+            i = int(np.flatnonzero(~np.isfinite(arr))[0])
+            raise ValueError(f"parents[{i}] must be an integer index, got {arr[i]}")
         if np.any(arr != np.round(arr)):
             i = int(np.flatnonzero(arr != np.round(arr))[0])
             raise ValueError(f"parents[{i}] must be an integer index, got {arr[i]}")
@@ -452,15 +443,54 @@ def _check_connected(parents: np.ndarray, rest: np.ndarray, lengths: np.ndarray,
             )
 
 
-def _relative_rest(parents: np.ndarray, rest: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Per bone: ``R̂_pᵀ R̂_i`` (``R̂_i`` for a root) as ``(3, 3, n, 1)`` and ``R̂_pᵀ (ĥ_i − ĥ_p)`` as ``(3, n, 1)``."""
-    R, h = rest[:, :3, :3], rest[:, :3, 3]
-    p = np.maximum(parents, 0)
-    is_root = parents < 0
-    Rp_t = np.where(is_root[:, None, None], np.eye(3), np.swapaxes(R[p], -1, -2))
-    rel_R = Rp_t @ R
-    rel_d = np.einsum("nij,nj->ni", Rp_t, np.where(is_root[:, None], 0.0, h - h[p]))
-    return _readonly(rel_R.transpose(1, 2, 0)[..., None]), _readonly(rel_d.T[..., None])
+@dataclass(frozen=True, eq=False)
+class _FKPlan:
+    """What forward kinematics precomputes once per skeleton.
+
+    The bones are renumbered in ``order`` (breadth first, so each depth level is a contiguous block
+    ``[start, stop)``); in that numbering a level's products read and write slices instead of scattered
+    indices. Arrays have the matrix axes first and a trailing axis of length 1 that broadcasts over poses.
+    """
+
+    order: np.ndarray  # (n,) new position -> bone index
+    pos: np.ndarray  # (n,) bone index -> new position
+    levels: tuple  # ((start, stop, parent positions as a slice or an index array), ...)
+    rel_R: np.ndarray  # (3, 3, n, 1): R̂_pᵀ R̂_i, or R̂_i for a root
+    rel_d: np.ndarray  # (3, n, 1): R̂_pᵀ (ĥ_i − ĥ_p), or 0 for a root
+    rest_R_t: np.ndarray  # (3, 3, n, 1): R̂_iᵀ
+    rest_h: np.ndarray  # (3, n, 1): ĥ_i
+    lengths: np.ndarray  # (n, 1)
+
+    @staticmethod
+    def build(parents: np.ndarray, rest: np.ndarray, lengths: np.ndarray, order: np.ndarray, depth: np.ndarray):
+        n = parents.shape[0]
+        pos = np.empty(n, dtype=np.int64)
+        pos[order] = np.arange(n)
+        R, h = rest[order, :3, :3], rest[order, :3, 3]
+        par = np.where(parents[order] >= 0, pos[np.maximum(parents[order], 0)], -1)
+        is_root = par < 0
+        q = np.maximum(par, 0)
+        Rp_t = np.where(is_root[:, None, None], np.eye(3), np.swapaxes(R[q], -1, -2))
+        rel_R = Rp_t @ R
+        rel_d = np.einsum("nij,nj->ni", Rp_t, np.where(is_root[:, None], 0.0, h - h[q]))
+        d = depth[order]
+        levels = []
+        for k in range(int(d.max()) + 1):
+            start, stop = int(np.searchsorted(d, k)), int(np.searchsorted(d, k, side="right"))
+            p = par[start:stop]
+            if k > 0 and np.all(np.diff(p) == 1):
+                p = slice(int(p[0]), int(p[-1]) + 1)  # consecutive parents: a view, no copy
+            levels.append((start, stop, p))
+        return _FKPlan(
+            order=_readonly(order),
+            pos=_readonly(pos),
+            levels=tuple(levels),
+            rel_R=_readonly(rel_R.transpose(1, 2, 0)[..., None]),
+            rel_d=_readonly(rel_d.T[..., None]),
+            rest_R_t=_readonly(np.swapaxes(R, 1, 2).transpose(1, 2, 0)[..., None]),
+            rest_h=_readonly(h.T[..., None]),
+            lengths=_readonly(lengths[order][:, None]),
+        )
 
 
 def _check_skeleton(skeleton: Any, name: str = "skeleton") -> Skeleton:
@@ -535,13 +565,14 @@ def forward_kinematics(skeleton: Skeleton, angles: Any = None) -> np.ndarray:
     """
     sk = _check_skeleton(skeleton)
     a = _check_pose_angles(sk, angles)
-    F, heads = _posed_frames(sk, a)  # (3, 3, n, P), (3, n, P)
-    n = sk.n_bones
-    R = _mm(F, sk._rest_R_t)  # rotation of T_i = F_i R̂_iᵀ
-    t = heads - _mv(R, sk._rest_h)  # translation of T_i = h_i − (F_i R̂_iᵀ) ĥ_i
-    out = np.zeros((R.shape[3], n, 4, 4))
-    out[..., :3, :3] = R.transpose(3, 2, 0, 1)
-    out[..., :3, 3] = t.transpose(2, 1, 0)
+    F, heads = _posed_frames(sk, a)  # (3, 3, n, P), (3, n, P), bones in plan order
+    plan, n = sk._plan, sk.n_bones
+    R = _mm(F, plan.rest_R_t)  # rotation of T_i = F_i R̂_iᵀ
+    t = heads - _mv(R, plan.rest_h)  # translation of T_i = h_i − (F_i R̂_iᵀ) ĥ_i
+    out = np.empty((R.shape[3], n, 4, 4))
+    out[..., :3, :3] = R[:, :, plan.pos].transpose(3, 2, 0, 1)
+    out[..., :3, 3] = t[:, plan.pos].transpose(2, 1, 0)
+    out[..., 3, :3] = 0.0
     out[..., 3, 3] = 1.0
     return out.reshape(a.shape[:-2] + (n, 4, 4))
 
@@ -567,7 +598,6 @@ def forward_kinematics_stack(skeleton: Skeleton, angles: Any = None, *, stack: A
         raise TypeError(f"stack must be a coursekit.matrix_stack.MatrixStack, got {type(st).__name__}")
     joint = sk.rest_transforms @ euler_to_matrix(a) @ sk.rest_transforms_inv  # (..., n, 4, 4)
     out = np.empty(a.shape[:-2] + (sk.n_bones, 4, 4))
-
     # Depth first, without recursion (a long chain would exceed Python's recursion limit):
     # a bone is visited (push, multiply, read the top), then its children, then it is left (pop).
     todo: list[tuple[int, bool]] = [(r, False) for r in reversed(sk.roots)]
@@ -597,26 +627,23 @@ def _mv(A: np.ndarray, v: np.ndarray) -> np.ndarray:
 def _posed_frames(sk: Skeleton, a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Posed frames ``F`` ``(3, 3, n, P)`` and heads ``(3, n, P)`` for angles ``a`` ``(..., n, 3)``.
 
-    Laid out with the matrix axes first and the ``P`` poses last, so that each product runs over long
-    contiguous arrays.
+    The bones come out in the order of ``sk._plan.order`` (index them with ``sk._plan.pos``). The matrix
+    axes come first and the ``P`` poses last, so that each product runs over long contiguous arrays.
     """
-    n = sk.n_bones
-    Re = euler_to_matrix(a.reshape(-1, n, 3))[..., :3, :3]  # (P, n, 3, 3)
+    plan, n = sk._plan, sk.n_bones
+    Re = euler_to_matrix(a.reshape(-1, n, 3)[:, plan.order])[..., :3, :3]  # (P, n, 3, 3): R_i = Rx Rz Rx
     Re = np.ascontiguousarray(Re.transpose(2, 3, 1, 0))  # (3, 3, n, P)
-    rel_R, rel_d = sk._relative_rest  # (3, 3, n, 1), (3, n, 1)
-    Y = _mm(rel_R, Re)  # (R̂_pᵀ R̂_i) R_i, or R̂_i R_i for a root
-    levels = sk._levels
-    if len(levels) == 1:
-        return Y, np.broadcast_to(sk._rest_h, (3,) + Y.shape[2:]).copy()
+    Y = _mm(plan.rel_R, Re)  # (R̂_pᵀ R̂_i) R_i, or R̂_i R_i for a root
+    P = Y.shape[3]
+    (_, n_roots, _), *levels = plan.levels
     F = np.empty_like(Y)
-    heads = np.empty((3,) + Y.shape[2:])
-    roots = levels[0]
-    F[:, :, roots] = Y[:, :, roots]
-    heads[:, roots] = sk._rest_h[:, roots]
-    for level, par in zip(levels[1:], sk._level_parents[1:]):
+    heads = np.empty((3, n, P))
+    F[:, :, :n_roots] = Y[:, :, :n_roots]
+    heads[:, :n_roots] = plan.rest_h[:, :n_roots]
+    for start, stop, par in levels:
         Fp = F[:, :, par]
-        F[:, :, level] = _mm(Fp, Y[:, :, level])
-        heads[:, level] = heads[:, par] + _mv(Fp, rel_d[:, level])
+        F[:, :, start:stop] = _mm(Fp, Y[:, :, start:stop])
+        heads[:, start:stop] = heads[:, par] + _mv(Fp, plan.rel_d[:, start:stop])
     return F, heads
 
 
@@ -626,9 +653,10 @@ def _bone_points(skeleton: Any, angles: Any, bones: Any, tips: bool) -> np.ndarr
     scalar = isinstance(bones, (str, int, np.integer)) and not isinstance(bones, bool)
     idx = _resolve_bones(sk, bones, "bones")
     F, heads = _posed_frames(sk, a)
-    pts = heads[:, idx]  # (3, k, P)
+    j = sk._plan.pos[idx]
+    pts = heads[:, j]  # (3, k, P)
     if tips:
-        pts = pts + sk.lengths[idx, None] * F[:, 0, idx]  # tip = T_i ê_i = h_i + L_i · (first column of F_i)
+        pts = pts + sk._plan.lengths[j] * F[:, 0, j]  # tip = T_i ê_i = h_i + L_i · (first column of F_i)
     out = pts.transpose(2, 1, 0).reshape(a.shape[:-2] + (idx.shape[0], 3))
     return out[..., 0, :] if scalar else out
 
@@ -657,8 +685,8 @@ def bone_segments(skeleton: Skeleton, angles: Any = None) -> np.ndarray:
     sk = _check_skeleton(skeleton)
     a = _check_pose_angles(sk, angles)
     F, heads = _posed_frames(sk, a)  # heads T_i ĥ_i; tips T_i ê_i = heads + L_i F_i[:, 0]
-    tips = heads + sk.lengths[:, None] * F[:, 0]
-    seg = np.stack([heads, tips], axis=0)  # (2, 3, n, P)
+    tips = heads + sk._plan.lengths * F[:, 0]
+    seg = np.stack([heads, tips], axis=0)[:, :, sk._plan.pos]  # (2, 3, n, P)
     return seg.transpose(3, 2, 0, 1).reshape(a.shape[:-2] + (sk.n_bones, 2, 3))
 
 

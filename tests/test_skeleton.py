@@ -864,3 +864,10 @@ def test_toronto_rig_saved_in_our_format_round_trips(tmp_path):
     sk = load_rig(_write(tmp_path, toronto_fixture(), "t.json"))
     save_rig(sk, tmp_path / "ours.json")
     assert load_rig(tmp_path / "ours.json") == sk
+
+
+def test_nan_parent_names_the_bone():
+    kw = _chain()
+    kw["parents"] = [-1.0, np.nan, 1.0]
+    with pytest.raises(ValueError, match=r"parents\[1\] must be an integer index, got nan"):
+        Skeleton(**kw)
