@@ -273,6 +273,9 @@ def extract_isosurface(
     watertight wherever the surface does not leave the grid. Vertices are float64 (VTK computes them in
     float32), faces int64.
 
+    Where a grid value equals ``level`` exactly, a few vertices coincide (zero-area triangles); the
+    connectivity, and so :func:`surface_topology`, stays correct.
+
     No crossing of ``level`` (all values above, or all below) gives empty arrays ``(0, 3)``, not an error.
     Uses VTK's flying-edges marching cubes through pyvista, imported here only.
     """
@@ -287,7 +290,9 @@ def extract_isosurface(
         raise ValueError(f"spacing must be one positive number or three, got {spacing!r}")
     o = as_float_array(origin, "origin")
     if o.shape != (3,):
-        raise ValueError(f"origin must be a point of shape (3,) (the position of values[0, 0, 0]), got shape {shape_str(o.shape)}")
+        raise ValueError(
+            f"origin must be a point of shape (3,) (the position of values[0, 0, 0]), got shape {shape_str(o.shape)}"
+        )
     lvl = check_scalar(level, "level")
     empty = (np.zeros((0, 3)), np.zeros((0, 3), dtype=np.int64))
     if not v.min() <= lvl <= v.max() or v.min() == v.max():
@@ -395,7 +400,9 @@ def surface_topology(vertices: Any, faces: Any) -> SurfaceTopology:
     if f.size == 0:
         return SurfaceTopology(0, 0, 0, 0, 0, 0, 0, None)
     if f.dtype.kind not in "iu" or f.ndim != 2 or f.shape[1] != 3:
-        raise ValueError(f"faces must be an integer array of shape (F, 3) (triangles), got {shape_str(f.shape)} {f.dtype}")
+        raise ValueError(
+            f"faces must be an integer array of shape (F, 3) (triangles), got {shape_str(f.shape)} {f.dtype}"
+        )
     if f.min() < 0 or f.max() >= len(verts):
         raise ValueError(f"faces must index vertices 0 … {len(verts) - 1}, got indices {f.min()} … {f.max()}")
     used, f = np.unique(f, return_inverse=True)

@@ -32,7 +32,7 @@ from typing import Any, Literal
 
 import numpy as np
 
-from ._checks import as_float_array, check_matrices, check_scalar, check_vectors, shape_str
+from ._checks import as_float_array, check_affine, check_finite, check_scalar, check_vectors, shape_str
 
 __all__ = [
     "WEIGHT_ATOL",
@@ -55,17 +55,25 @@ WEIGHT_ATOL = 1e-6
 # weights
 
 
-def _weights_array(weights: Any, n_vertices: int | None, n_bones: int | None) -> np.ndarray:
-    w = as_float_array(weights, "weights")
+def _weights_array(weights: Any, n_vertices: int | None, n_bones: int | None) -> tuple[np.ndarray, np.ndarray]:
+    """Weights ``(V, m)`` as float64 with their row sums (checked for NaN and infinity through the sums)."""
+    w = as_float_array(weights, "weights", finite=False)
     if w.ndim != 2:
-        raise ValueError(f"weights must have shape (V, m) (one row per vertex, one column per bone), got {shape_str(w.shape)}")
+        raise ValueError(
+            f"weights must have shape (V, m) (one row per vertex, one column per bone), got {shape_str(w.shape)}"
+        )
     if n_vertices is not None and w.shape[0] != n_vertices:
         raise ValueError(f"weights has {w.shape[0]} rows but there are {n_vertices} vertices: give one row per vertex")
     if n_bones is not None and w.shape[1] != n_bones:
-        raise ValueError(f"weights has {w.shape[1]} columns but there are {n_bones} bones (transforms): give one column per bone")
+        raise ValueError(
+            f"weights has {w.shape[1]} columns but there are {n_bones} bones (transforms): give one column per bone"
+        )
     if w.shape[1] == 0:
         raise ValueError("weights has no columns: at least one bone is needed")
-    return w
+    sums = _row_sums(w)
+    if not np.isfinite(sums).all():  # a NaN or infinity anywhere shows in its row's sum: one pass, not two
+        check_finite(w, "weights")
+    return w, sums
 
 
 def _negative_report(w: np.ndarray, atol: float) -> str | None:
@@ -95,12 +103,15 @@ def check_weights(
     have weights that do not sum to 1 (worst sum 0.7 at vertex 17)``. ``n_vertices`` and ``n_bones``
     check the shape. Returns the weights as float64.
     """
-    w = _weights_array(weights, n_vertices, n_bones)
+    return _check_rules(*_weights_array(weights, n_vertices, n_bones), atol)
+
+
+def _check_rules(w: np.ndarray, sums: np.ndarray, atol: float) -> np.ndarray:
     problems = []
     neg = _negative_report(w, atol)
     if neg:
         problems.append(neg)
-    err = np.abs(_row_sums(w) - 1.0)
+    err = np.abs(sums - 1.0)
     n_sum = int((err > atol).sum())
     if n_sum:
         i = int(np.argmax(err))
@@ -122,11 +133,13 @@ def normalize_weights(weights: Any, *, atol: float = WEIGHT_ATOL) -> np.ndarray:
     yourself if that is what you mean), and a row summing to 0 (within ``atol``) has no direction to
     rescale, so it is a ``ValueError`` too.
     """
-    w = _weights_array(weights, None, None)
+    return _normalize(*_weights_array(weights, None, None), atol)
+
+
+def _normalize(w: np.ndarray, s: np.ndarray, atol: float) -> np.ndarray:
     neg = _negative_report(w, atol)
     if neg:
         raise ValueError(f"weights: {neg}; normalizing cannot fix negative weights")
-    s = _row_sums(w)
     zero = s <= atol
     if zero.any():
         raise ValueError(
@@ -140,15 +153,12 @@ def normalize_weights(weights: Any, *, atol: float = WEIGHT_ATOL) -> np.ndarray:
 # transforms
 
 
-def _check_affine(transforms: Any, name: str = "transforms") -> np.ndarray:
-    T = check_matrices(transforms, name, sizes=(4,))
+def _check_bone_transforms(transforms: Any, name: str = "transforms") -> np.ndarray:
+    """Affine transforms, one per bone: ``(..., m, 4, 4)``."""
+    T = check_affine(transforms, name)
     if T.ndim < 3:
-        raise ValueError(f"{name} must have shape (..., m, 4, 4) (one 4x4 transform per bone), got {shape_str(T.shape)}")
-    bottom_err = np.abs(T[..., 3, :] - np.array([0.0, 0.0, 0.0, 1.0])).max(axis=-1)
-    n_bad = int((bottom_err > 1e-9).sum())
-    if n_bad:
         raise ValueError(
-            f"{name} must be affine 4x4 transforms with bottom row (0, 0, 0, 1); {n_bad} of them are not"
+            f"{name} must have shape (..., m, 4, 4) (one 4x4 transform per bone), got {shape_str(T.shape)}"
         )
     return T
 
@@ -170,7 +180,7 @@ def blend_transforms(transforms: Any, weights: Any) -> np.ndarray:
 
     The y and z rows vanish: every vertex of that ring lands on the bone axis.
     """
-    T = _check_affine(transforms)
+    T = _check_bone_transforms(transforms)
     w = as_float_array(weights, "weights")
     if w.ndim == 0 or w.shape[-1] != T.shape[-3]:
         raise ValueError(
@@ -227,8 +237,12 @@ def linear_blend_skinning(
 
     The weights are checked every call (:func:`check_weights`); with ``normalize=True`` each row is
     rescaled to sum to 1 first (:func:`normalize_weights`; negative weights and all-zero rows are
-    still errors). To deform the same mesh for many frames, build a :class:`Skin` once: it checks and
-    lays out the weights once and is then about twice as fast per frame.
+    still errors). To deform the same mesh for many frames, build a :class:`Skin` once: it checks the
+    weights once, which saves about a third of the time per frame.
+
+    Cost: one ``(12, m) @ (m, V)`` matrix product (the blended 3×4 matrix of every vertex) and 12
+    multiply-adds per vertex. Measured for 100k vertices and 20 bones on a shared 2-core machine
+    (single-threaded OpenBLAS): about 15 ms per call here, 10 ms with a ``Skin``, 4.5 ms with a float32 ``Skin``.
     """
     return Skin(rest_vertices, weights, normalize=normalize)(transforms)
 
@@ -244,8 +258,8 @@ class Skin:
 
     def __init__(self, rest_vertices: Any, weights: Any, normalize: bool = False, dtype: Any = np.float64):
         x = _check_rest(rest_vertices)
-        w = _weights_array(weights, x.shape[0], None)
-        w = normalize_weights(w) if normalize else check_weights(w)
+        w, sums = _weights_array(weights, x.shape[0], None)
+        w = _normalize(w, sums, WEIGHT_ATOL) if normalize else _check_rules(w, sums, WEIGHT_ATOL)
         self.dtype = np.dtype(dtype)
         if self.dtype not in (np.float64, np.float32):
             raise ValueError(f"dtype must be float64 or float32, got {self.dtype}")
@@ -257,7 +271,7 @@ class Skin:
         self._wT = w.T if self.dtype == np.float64 else np.ascontiguousarray(w.T, dtype=self.dtype)
 
     def __call__(self, transforms: Any) -> np.ndarray:
-        T = _check_affine(transforms)
+        T = _check_bone_transforms(transforms)
         if T.shape[-3] != self.n_bones:
             raise ValueError(
                 f"transforms has {T.shape[-3]} bones (shape {shape_str(T.shape)}) but the weights have "
@@ -287,8 +301,8 @@ def _check_segments(segments: Any) -> np.ndarray:
 def segment_distances(points: Any, segments: Any) -> np.ndarray:
     """Distance from every point ``(V, 3)`` to every bone segment ``(m, 2, 3)`` → ``(V, m)``.
 
-    The closest point on bone ``j`` is ``h + s (e − h)`` with ``s = clip((x − h)·(e − h) / ‖e − h‖², 0, 1)``;
-    a bone of length 0 is its head point.
+    The closest point on bone ``j`` is ``h + s (e − h)`` with
+    ``s = clip((x − h)·(e − h) / ‖e − h‖², 0, 1)``; a bone of length 0 is its head point.
     """
     x = check_vectors(points, "points")
     if x.ndim != 2:

@@ -332,7 +332,7 @@ def _tangents(tk: np.ndarray, vk: np.ndarray, mode: str) -> np.ndarray:
         return m
     vdim = vk.ndim - 1
     if n > 2:
-        m[1:-1] = (vk[2:] - vk[1:-1]) / _expand(tk[2:] - tk[1:-1], vdim)
+        m[1:-1] = (vk[2:] - vk[:-2]) / _expand(tk[2:] - tk[:-2], vdim)
     if mode == "loop":
         seam = (vk[1] - vk[-2]) / ((tk[1] - tk[0]) + (tk[-1] - tk[-2]))
         m[0] = m[-1] = seam

@@ -238,7 +238,7 @@ def test_shape_mismatches_name_the_argument(rng):
 def test_non_affine_transforms_are_rejected(rng):
     T = random_rigid(rng, (2,))
     T[1, 3, 0] = 0.5
-    with pytest.raises(ValueError, match=r"transforms must be affine .* bottom row \(0, 0, 0, 1\); 1 of them"):
+    with pytest.raises(ValueError, match=r"transforms must have bottom row \(0, 0, 0, 1\)"):
         linear_blend_skinning(np.zeros((3, 3)), T, np.full((3, 2), 0.5))
 
 
