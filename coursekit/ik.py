@@ -24,17 +24,18 @@ Conventions (``docs/conventions.md``):
 
 Solvers: :func:`projected_gradient_descent` (the lecture's method, with the backtracking
 :func:`line_search`), :func:`gauss_newton` and :func:`levenberg_marquardt`; :func:`solve_ik` picks one
-by name and returns an :class:`IKResult`. The default is Levenberg–Marquardt: plain gradient descent
-reaches a target only linearly, and on a stretched arm (whose Jacobian is badly conditioned) it needs
-thousands of iterations to come within ``1e-4`` of the arm's length; Levenberg–Marquardt gets there in
-a handful (see ``solve_ik``).
+by name and returns an :class:`IKResult`. The default is Levenberg–Marquardt: gradient descent
+converges only linearly, at a rate set by the conditioning of ``J Jᵀ``. On the 4-joint robot arm it
+needs tens to hundreds of iterations (up to ~700 measured) from a start 0.1 rad away, and thousands
+for a target at the edge of the reach (a stretched, singular arm); Levenberg–Marquardt needs 2–5
+(see :func:`solve_ik`).
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Any, Callable, Sequence
+from typing import Any, Callable
 
 import numpy as np
 
@@ -74,6 +75,9 @@ Central differences have truncation error ``O(eps²)`` and rounding error ``O(ma
 
 DEFAULT_MAX_STEP = math.pi / 4
 """The line search's first trial step changes no angle by more than this (radians)."""
+
+DEFAULT_MAX_HALVINGS = 30
+"""How often a line search halves its step (``2⁻³⁰ ≈ 1e-9``) before it gives up and does not move."""
 
 DEFAULT_TOL_FACTOR = 1e-5
 """The default energy tolerance is ``(DEFAULT_TOL_FACTOR · length)²`` (``length``: see :func:`solve_ik`)."""
@@ -383,7 +387,7 @@ def line_search(
     *,
     sigma0: float | None = None,
     max_step: float = DEFAULT_MAX_STEP,
-    max_halvings: int = 30,
+    max_halvings: int = DEFAULT_MAX_HALVINGS,
     f_p: float | None = None,
 ) -> float:
     """Backtracking line search for (projected) gradient descent: the step ``σ ≥ 0`` to take.
@@ -422,10 +426,7 @@ def line_search(
     g_max = float(np.max(np.abs(g))) if g.size else 0.0
     if g_max == 0.0:
         return 0.0
-    if f_p is None:
-        f_p = float(f(p_arr))
-    else:
-        f_p = float(_check_positive(f_p, "f_p", allow_zero=True))
+    f_p = float(f(p_arr)) if f_p is None else float(as_float_array(f_p, "f_p"))
     if not np.isfinite(f_p):
         raise ValueError(f"f(p) must be finite, got {f_p}")
     sigma = sigma0 if sigma0 is not None else max_step / g_max
@@ -444,7 +445,8 @@ class IKResult:
     ``angles`` ``(n, 3)`` radians, within the joint limits; ``energies`` ``(iterations + 1,)``: the
     energy at the start and after every iteration (never increasing); ``converged``: the energy went
     below ``tol``; ``message``: why it stopped, in words; ``tips`` ``(k, 3)`` and ``tip_error``
-    ``(k,)``: the end points reached and their distances to the targets; ``out_of_reach``: the end
+    ``(k,)``: the end points reached and their distances to the targets; ``bones`` ``(k,)`` and
+    ``targets`` ``(k, 3)``: the problem, as resolved (bone indices); ``out_of_reach``: the end
     points (indices into ``bones``) whose target is farther from their chain's root than the chain is
     long; ``tol``: the energy tolerance used; ``history``: every iterate ``(iterations + 1, n, 3)`` when
     asked for (``keep_history=True``), else ``None``; ``evaluations``: forward-kinematics evaluations.
@@ -608,6 +610,12 @@ class _Problem:
         )
 
 
+_STATIONARY = (
+    "the projected gradient is zero: a stationary point of E within the limits (for example a straight arm "
+    "whose target lies along it); start from another pose"
+)
+
+
 def _default_tol(prob: _Problem, tol: Any) -> float:
     if tol is None:
         return (DEFAULT_TOL_FACTOR * prob.length) ** 2
@@ -620,11 +628,11 @@ def projected_gradient_descent(
     targets: Any,
     angles0: Any = None,
     *,
-    max_iters: int = 2000,
+    max_iters: int = 1000,
     tol: float | None = None,
     step_tol: float = 1e-12,
     max_step: float = DEFAULT_MAX_STEP,
-    max_halvings: int = 40,
+    max_halvings: int = DEFAULT_MAX_HALVINGS,
     keep_history: bool = False,
 ) -> IKResult:
     """The lecture's projected gradient descent: ``p ← proj(p − σ ∇E(p))``, ``σ`` from :func:`line_search`.
@@ -663,10 +671,7 @@ def projected_gradient_descent(
         g[prob.blocked(p, g)] = 0.0
         g_max = float(np.max(np.abs(g)))
         if g_max == 0.0:
-            stop = (
-                "the projected gradient is zero: a stationary point of E within the limits (for example a "
-                "straight arm whose target lies along it); start from another pose"
-            )
+            stop = _STATIONARY
             break
         sigma, p_new, E_new = _backtrack(prob.energy, prob.project, p, g, E, max_step / g_max, max_halvings)
         if sigma == 0.0:
@@ -712,7 +717,7 @@ def gauss_newton(
     tol: float | None = None,
     step_tol: float = 1e-12,
     max_step: float = DEFAULT_MAX_STEP,
-    max_halvings: int = 40,
+    max_halvings: int = DEFAULT_MAX_HALVINGS,
     keep_history: bool = False,
 ) -> IKResult:
     """Projected Gauss–Newton with step halving.
@@ -741,15 +746,16 @@ def levenberg_marquardt(
     tol: float | None = None,
     step_tol: float = 1e-12,
     max_step: float = DEFAULT_MAX_STEP,
-    max_halvings: int = 40,
+    max_halvings: int = DEFAULT_MAX_HALVINGS,
     keep_history: bool = False,
 ) -> IKResult:
     """Projected Levenberg–Marquardt: ``Δ = −(JᵀJ + λ I)⁻¹ Jᵀ r``, ``p ← proj(p + Δ)``, adaptive ``λ``.
 
     Small ``λ`` is Gauss–Newton, large ``λ`` a short gradient-descent step (``Δ ≈ −∇E / 2λ``). A trial
     is accepted only if it decreases the energy; then ``λ`` shrinks (×⅓). A rejected trial grows ``λ``
-    (×4) and tries again, up to ``max_halvings`` times per iteration (each growth at least halves the
-    step). ``λ`` starts at ``1e-3 · max diag(JᵀJ)``. As in :func:`gauss_newton`, angles blocked at a limit
+    (×4), which shortens the step and turns it towards ``−∇E``, and tries again, up to ``max_halvings``
+    times per iteration. ``λ`` starts at ``1e-3 · max diag(JᵀJ)`` and never drops below ``1e-12 · max
+    diag(JᵀJ)`` (of the first iteration). As in :func:`gauss_newton`, angles blocked at a limit
     are held, steps are capped at ``max_step`` radians, and every iterate is clamped to the limits, so
     the energy never increases. Stopping rules and arguments as in :func:`projected_gradient_descent`.
     """
@@ -757,8 +763,62 @@ def levenberg_marquardt(
                         max_step, max_halvings, keep_history)
 
 
-def _newton_like(method, skeleton, bones, targets, angles0, max_iters, tol, step_tol, max_step, max_halvings,
-                 keep_history) -> IKResult:
+def _gauss_newton_step(prob: _Problem, p, E, r, J, g, free, max_step, max_halvings):
+    """One damped Gauss–Newton step; ``(accepted, p_new, E_new)``."""
+    delta = _free_step(J, r, free, 0.0)
+    big = float(np.max(np.abs(delta)))
+    if big > 0:
+        # _backtrack steps to proj(p − σ d): pass d = −Δ to step along +Δ
+        sigma, p_new, E_new = _backtrack(prob.energy, prob.project, p, -delta, E, min(1.0, max_step / big),
+                                         max_halvings)
+        if sigma > 0:
+            return True, p_new, E_new
+    # At a singular pose (a stretched arm) the Gauss–Newton step can be huge and almost orthogonal to
+    # the gradient: fall back to one projected gradient step.
+    g_free = np.where(free, g, 0.0)
+    sigma, p_new, E_new = _backtrack(prob.energy, prob.project, p, g_free, E,
+                                     max_step / float(np.max(np.abs(g_free))), max_halvings)
+    return sigma > 0, p_new, E_new
+
+
+class _Damping:
+    """Levenberg–Marquardt's ``λ``: starts at ``1e-3 · max diag(JᵀJ)``, ×⅓ on success, ×4 on failure."""
+
+    def __init__(self) -> None:
+        self.lam: float | None = None
+        self.floor = 0.0
+
+    def step(self, prob: _Problem, p, E, r, J, free, max_step, max_tries):
+        if self.lam is None:
+            self.floor = 1e-12 * max(float(np.max(np.sum(J * J, axis=0))), 1e-300)
+            self.lam = 1e9 * self.floor
+        for _ in range(max_tries + 1):
+            delta = _free_step(J, r, free, self.lam)
+            big = float(np.max(np.abs(delta)))
+            if big > max_step:
+                delta *= max_step / big
+            p_new = prob.project(p + delta)
+            E_new = prob.energy(p_new)
+            if E_new < E:
+                self.lam = max(self.lam / 3.0, self.floor)
+                return True, p_new, E_new
+            self.lam *= 4.0
+        return False, p, E
+
+
+def _newton_like(
+    method: str,
+    skeleton: Skeleton,
+    bones: Any,
+    targets: Any,
+    angles0: Any,
+    max_iters: int,
+    tol: float | None,
+    step_tol: float,
+    max_step: float,
+    max_halvings: int,
+    keep_history: bool,
+) -> IKResult:
     prob = _Problem.build(skeleton, bones, targets)
     p = prob.start(angles0)
     max_iters = _check_count(max_iters, "max_iters")
@@ -769,7 +829,7 @@ def _newton_like(method, skeleton, bones, targets, angles0, max_iters, tol, step
     E = prob.energy(p)
     energies, history = [E], ([p.copy()] if keep_history else None)
     stop = f"reached max_iters = {max_iters}"
-    lam = None
+    damping = _Damping()
     for _ in range(max_iters):
         if E < tol:
             break
@@ -777,45 +837,12 @@ def _newton_like(method, skeleton, bones, targets, angles0, max_iters, tol, step
         g = 2.0 * (J.T @ r)
         free = ~prob.blocked(p, g)
         if not np.any(g[free]):
-            stop = (
-                "the projected gradient is zero: a stationary point of E within the limits (for example a "
-                "straight arm whose target lies along it); start from another pose"
-            )
+            stop = _STATIONARY
             break
-        accepted = False
         if method == "gauss_newton":
-            delta = _free_step(J, r, free, 0.0)
-            big = float(np.max(np.abs(delta)))
-            if big > 0:
-                sigma, p_new, E_new = _backtrack(
-                    prob.energy, prob.project, p, -delta, E, min(1.0, max_step / big), max_halvings
-                )
-                accepted = sigma > 0
-            if not accepted:
-                # At a singular pose (a stretched arm) the Gauss–Newton step can be huge and almost
-                # orthogonal to the gradient; then fall back to a projected gradient step.
-                g_free = np.where(free, g, 0.0)
-                sigma, p_new, E_new = _backtrack(
-                    prob.energy, prob.project, p, g_free, E, max_step / float(np.max(np.abs(g_free))),
-                    max_halvings,
-                )
-                accepted = sigma > 0
+            accepted, p_new, E_new = _gauss_newton_step(prob, p, E, r, J, g, free, max_step, max_halvings)
         else:
-            if lam is None:
-                lam_floor = 1e-12 * max(float(np.max(np.sum(J * J, axis=0))), 1e-300)
-                lam = 1e9 * lam_floor  # 1e-3 · max diag(JᵀJ)
-            for _h in range(max_halvings + 1):
-                delta = _free_step(J, r, free, lam)
-                big = float(np.max(np.abs(delta)))
-                if big > max_step:
-                    delta *= max_step / big
-                p_new = prob.project(p + delta)
-                E_new = prob.energy(p_new)
-                if E_new < E:
-                    accepted = True
-                    lam = max(lam / 3.0, lam_floor)
-                    break
-                lam *= 4.0
+            accepted, p_new, E_new = damping.step(prob, p, E, r, J, free, max_step, max_halvings)
         if not accepted:
             stop = f"no step decreased the energy after {max_halvings} tries"
             break
@@ -859,7 +886,7 @@ def solve_ik(
     ``method`` is one of :data:`METHODS`:
 
     * ``"gradient_descent"``: :func:`projected_gradient_descent`, the lecture's method
-      (default ``max_iters = 2000``);
+      (default ``max_iters = 1000``);
     * ``"gauss_newton"``: :func:`gauss_newton` (default ``max_iters = 100``);
     * ``"levenberg_marquardt"`` (the default): :func:`levenberg_marquardt` (default ``max_iters = 100``).
 
@@ -867,8 +894,10 @@ def solve_ik(
     Levenberg–Marquardt because it must bring a reachable target within ``1e-4`` of the arm's length
     from a nearby start quickly and reliably: it does so in a few iterations (fast, like Gauss–Newton,
     near a solution, and robust near singular, stretched poses). Gradient descent converges only
-    linearly at a rate set by the conditioning of ``J Jᵀ``; on a 4-joint arm it needs hundreds to
-    thousands of iterations for the same accuracy.
+    linearly at a rate set by the conditioning of ``J Jᵀ``: on the 4-joint robot arm, from a start
+    0.1 rad away, it needed up to ~700 iterations for ``1e-5`` of the arm's length where
+    Levenberg–Marquardt needed at most 5, and tracking 100 points of a circular arc took it about 50
+    times longer.
 
     ``tol`` is the energy tolerance: converged means ``E < tol``; the default ``(1e-5 · length)²``,
     with ``length`` the total length of the bones on the end points' chains, puts every end point

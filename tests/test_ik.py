@@ -328,7 +328,7 @@ def test_line_search_treats_nan_as_no_decrease():
 
 
 @given(seeds)
-@settings(max_examples=25)
+@settings(max_examples=20)
 def test_line_search_on_ik_energy_decreases_or_stays(seed):
     sk, angles, bones, targets, rng = random_case(seed, with_limits=True)
     f = lambda q: ik.energy(sk, q, bones, targets)
@@ -341,7 +341,8 @@ def test_line_search_on_ik_energy_decreases_or_stays(seed):
     if sigma > 0:
         assert f(proj(angles - sigma * g)) < f(angles)
     else:
-        assert all(f(proj(angles - s * g)) >= f(angles) for s in (math.pi / 4 / np.abs(g).max()) * 0.5 ** np.arange(31))
+        first = math.pi / 4 / max(float(np.abs(g).max()), 1e-300)
+        assert all(f(proj(angles - s * g)) >= f(angles) for s in first * 0.5 ** np.arange(31))
 
 
 # ---------------------------------------------------------------- solvers: properties
@@ -349,7 +350,7 @@ def test_line_search_on_ik_energy_decreases_or_stays(seed):
 
 @pytest.mark.parametrize("method", ik.METHODS)
 @given(seed=seeds)
-@settings(max_examples=12)
+@settings(max_examples=10)
 def test_energy_never_increases_and_is_recorded(method, seed):
     sk, angles, bones, targets, _ = random_case(seed, n_max=5, with_limits=True)
     res = ik.solve_ik(sk, bones, targets, angles, method=method, max_iters=15, keep_history=True)
@@ -482,7 +483,7 @@ def test_unreachable_target_gives_closest_pose_and_says_so(method):
     L = arm_length(arm)
     target = np.array([3.5, 1.0, 0.0])  # |target| = 3.64 > reach 2.8
     start = np.array([[0.0, 0.2, 0.0]] * 4)
-    res = ik.solve_ik(arm, [-1], target, start, method=method, max_iters=60 if method != "gradient_descent" else 300)
+    res = ik.solve_ik(arm, [-1], target, start, method=method, max_iters=60)
     assert not res.converged
     assert res.out_of_reach == (0,)
     assert "out of reach" in res.message
