@@ -30,6 +30,7 @@ import sys
 import time
 import urllib.error
 import urllib.request
+import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -112,7 +113,8 @@ def frame_stats(rgb: np.ndarray) -> FrameStats:
         dark_fraction=float((a.max(axis=2) < 16).mean()),
         neighbour_corr=min(corr(gray[:, :-1], gray[:, 1:]), corr(gray[:-1, :], gray[1:, :])),
         rough_fraction=max(float(rough_x.mean()), float(rough_y.mean())),
-        stripe_fraction=max(float((rough_x.mean(axis=1) > 0.3).mean()), float((rough_y.mean(axis=0) > 0.3).mean())),
+        stripe_fraction=max(float((rough_x.mean(axis=1) > 0.3).mean()),
+                            float((rough_y.mean(axis=0) > 0.3).mean())),
         border_fraction=border_fraction,
         content_fraction=content_fraction,
         background=tuple(int(round(c)) for c in bg),
@@ -291,6 +293,14 @@ class LabServer:
 
     # -- lifecycle --------------------------------------------------------------------------------------------
     def start(self) -> "LabServer":
+        """Start the server and wait until /api/status answers; on any failure, stop what was started."""
+        try:
+            return self._start()
+        except BaseException:
+            self.stop()
+            raise
+
+    def _start(self) -> "LabServer":
         env = self._prepare()
         self._log_file = open(self.log_path, "ab")
         self.proc = subprocess.Popen(
@@ -314,7 +324,6 @@ class LabServer:
             except (OSError, urllib.error.URLError, ValueError) as exc:
                 last = exc
             time.sleep(0.2)  # polling interval for the condition "server answers"
-        self.stop()
         raise RuntimeError(f"jupyter lab did not answer /api/status in {self.startup_timeout:.0f} s ({last}); "
                            f"log:\n{self.log_tail()}")
 
@@ -444,6 +453,32 @@ _JS_HELPERS = r"""
       };
     },
     cells(path) { return cellInfo(panelFor(path)); },
+    // '' while all is well, else what went wrong: a dialog (kernel died, kernel choice) or a dead kernel.
+    trouble(path) {
+      const d = document.querySelector('.jp-Dialog');
+      if (d) return 'JupyterLab shows a dialog: ' + d.innerText.replace(/\s+/g, ' ').trim();
+      const s = window.__ck.state(path);
+      if (s.found && ['dead', 'autorestarting', 'restarting', 'terminating'].includes(s.kernel))
+        return `the kernel is ${s.kernel} (did it crash, e.g. a segfault in VTK without EGL/OSMesa?)`;
+      return '';
+    },
+    // Record every error and stderr message the kernel publishes, whatever it answers: a widget callback's
+    // traceback goes out with the comm message as parent, and no cell output shows it.
+    watch(path) {
+      const kernel = panelFor(path).sessionContext.session.kernel;
+      if (window.__ck_watched === kernel) return true;
+      window.__ck_watched = kernel;
+      window.__ck_iopub = window.__ck_iopub || [];
+      kernel.iopubMessage.connect((_, msg) => {
+        const t = msg.header.msg_type, c = msg.content || {};
+        if (t === 'error' || (t === 'stream' && c.name === 'stderr')) {
+          window.__ck_iopub.push({type: t, parent: (msg.parent_header || {}).msg_type || '',
+                                  text: t === 'error'
+                                    ? `${c.ename}: ${c.evalue}\n${(c.traceback || []).join('\n')}` : c.text});
+        }
+      });
+      return true;
+    },
     runAll(path) {
       const panel = panelFor(path);
       app.shell.activateById(panel.id);
@@ -483,46 +518,53 @@ class LabPage:
         self.timeout_ms = int(timeout_s * 1000)
 
     # -- opening and running ----------------------------------------------------------------------------------
-    def open(self) -> None:
+    def open(self) -> dict:
+        """Load Lab at the notebook's URL and wait for its kernel to be idle; return timings (s)."""
+        t = {}
+        t0 = time.monotonic()
         self.page.goto(self.server.notebook_url(self.path), wait_until="domcontentloaded", timeout=self.timeout_ms)
+        t["page_loaded"] = round(time.monotonic() - t0, 2)
         self.page.wait_for_function("() => window.jupyterapp && window.jupyterapp.shell", timeout=self.timeout_ms)
         self.page.evaluate("() => window.jupyterapp.restored")
+        t["lab_restored"] = round(time.monotonic() - t0, 2)
         self.page.evaluate(_JS_HELPERS)
         self.wait_kernel_idle()
+        self.page.evaluate("(p) => window.__ck.watch(p)", self.path)
+        t["kernel_idle"] = round(time.monotonic() - t0, 2)
+        return t
 
     def state(self) -> dict:
         return self.page.evaluate("(p) => window.__ck.state(p)", self.path)
 
-    def wait_kernel_idle(self) -> dict:
-        """Wait until the notebook is open, its kernel started and idle; fail early on a dialog (kernel choice)."""
+    def _wait(self, condition_js: str, what: str, timeout_ms: int | None = None, arg=None):
+        """Wait until ``condition_js`` (a JS expression of ``p``, the path, and ``a``, ``arg``) is truthy; stop
+        early with an AssertionError if Lab shows a dialog or the kernel died."""
         handle = self.page.wait_for_function(
-            """(p) => { const s = window.__ck.state(p);
-                        return (s.dialog || (s.found && s.ready && s.kernel === 'idle')) ? s : false; }""",
-            arg=self.path,
-            timeout=self.timeout_ms,
+            f"""([p, a]) => {{ const t = window.__ck.trouble(p); if (t) return {{trouble: t}};
+                               const r = ({condition_js}); return r ? {{ok: r}} : false; }}""",
+            arg=[self.path, arg],
+            timeout=self.timeout_ms if timeout_ms is None else timeout_ms,
             polling=100,
         )
-        st = handle.json_value()
-        if st.get("dialog"):
-            raise AssertionError(f"{self.path}: JupyterLab shows a dialog instead of an idle kernel: "
-                                 f"{st.get('dialogText')!r}")
-        return st
+        result = handle.json_value()
+        if "trouble" in result:
+            raise AssertionError(f"{self.path}: while waiting for {what}, {result['trouble']}")
+        return result["ok"]
+
+    def wait_kernel_idle(self) -> dict:
+        """Wait until the notebook is open, its kernel started and idle."""
+        return self._wait("(() => { const s = window.__ck.state(p); "
+                          "return s.found && s.ready && s.kernel === 'idle' && s; })()", "an idle kernel")
 
     def run_all(self) -> list[dict]:
         """Run all cells; wait until the run finished, no cell shows [*] and the kernel is idle. Return cells."""
         self.page.evaluate("(p) => window.__ck.runAll(p)", self.path)
-        self.page.wait_for_function("() => window.__ck_run !== undefined", timeout=self.timeout_ms, polling=100)
+        self._wait("window.__ck_run !== undefined && window.__ck.state(p).kernel === 'idle' && "
+                   "window.__ck.cells(p).every((c) => c.type !== 'code' || !c.prompt.includes('*'))",
+                   "all cells to run")
         run = self.page.evaluate("() => window.__ck_run")
         if not run.get("ok"):
             raise AssertionError(f"{self.path}: notebook:run-all-cells failed: {run.get('error')}")
-        self.page.wait_for_function(
-            """(p) => { const s = window.__ck.state(p);
-                        if (!(s.found && s.kernel === 'idle')) return false;
-                        return window.__ck.cells(p).every((c) => c.type !== 'code' || !c.prompt.includes('*')); }""",
-            arg=self.path,
-            timeout=self.timeout_ms,
-            polling=100,
-        )
         return self.cells()
 
     def cells(self) -> list[dict]:
@@ -537,7 +579,8 @@ class LabPage:
         for c in cells:
             if c["type"] != "code":
                 continue
-            where = f"cell {c['index']} ({c['source'].strip().splitlines()[0][:60] if c['source'].strip() else ''})"
+            first_line = c["source"].strip().splitlines()[0][:60] if c["source"].strip() else ""
+            where = f"cell {c['index']} ({first_line})"
             if c["source"].strip() and c["executionCount"] is None:
                 found.append(f"{where}: not executed")
             for o in c["outputs"]:
@@ -555,12 +598,34 @@ class LabPage:
                    + " .jp-OutputArea-output[data-mime-type='application/vnd.jupyter.error']"))
                  .map((e) => ({mime: e.getAttribute('data-mime-type'), text: e.innerText}))"""
         )
+        dom += self.page.evaluate(
+            """() => Array.from(document.querySelectorAll(
+                   ".jp-OutputArea-output[data-mime-type='application/vnd.jupyter.widget-view+json']"))
+                 .filter((e) => e.innerText.includes('Error displaying widget'))
+                 .map((e) => ({mime: 'widget', text: e.innerText}))"""
+        )
         for d in dom:
-            if d["mime"].endswith(".error") or "Traceback" in d["text"]:
+            if d["mime"] in ("widget", "application/vnd.jupyter.error") or "Traceback" in d["text"]:
                 text = d["text"].strip()
                 if not any(text[:200] in f for f in found):
                     found.append(f"page output ({d['mime']}):\n{text}")
         return found
+
+    def kernel_errors(self) -> list[str]:
+        """Errors and stderr tracebacks the kernel sent in answer to anything but a cell's execution (widget
+        callbacks, comm messages): they appear in no cell output, so a student would never see them."""
+        msgs = self.page.evaluate("() => window.__ck_iopub || []")
+        out = []
+        for m in msgs:
+            text = m.get("text") or ""
+            text = "".join(text) if isinstance(text, list) else text
+            if m.get("parent") == "execute_request":
+                continue  # shown in the cell's output: errors() reports it
+            if m["type"] == "error" or any(w in text for w in ("Traceback", "Error", "Exception")):
+                text = _strip_ansi(text)
+                text = text if len(text) < 3000 else text[:1000] + "\n[...]\n" + text[-2000:]
+                out.append(f"kernel {m['type']} (in answer to {m.get('parent') or 'no request'}):\n{text}")
+        return out[:3] + ([f"[{len(out) - 3} more]"] if len(out) > 3 else [])
 
     def stderr_outputs(self, cells: list[dict]) -> list[str]:
         out = []
@@ -574,12 +639,12 @@ class LabPage:
     # -- 3D views ---------------------------------------------------------------------------------------------
     def wait_widgets_rendered(self) -> None:
         """Wait until every widget output in the notebook has rendered (its view is attached)."""
-        self.page.wait_for_function(
-            """() => Array.from(document.querySelectorAll(
-                      ".jp-OutputArea-output[data-mime-type='application/vnd.jupyter.widget-view+json']"))
-                    .every((o) => o.querySelector('.jupyter-widgets, .widget-image, img, .lm-Widget'))""",
-            timeout=self.timeout_ms,
-            polling=100,
+        self._wait(
+            """Array.from(document.querySelectorAll(
+                 ".jp-OutputArea-output[data-mime-type='application/vnd.jupyter.widget-view+json']"))
+               .every((o) => o.querySelector('.jupyter-widgets, .widget-image, img, .lm-Widget')
+                             || o.innerText.includes('Error displaying widget'))""",
+            "the widgets to render",
         )
 
     def views(self):
@@ -605,22 +670,28 @@ class LabPage:
 
     def slider_handles_near(self, index: int):
         """The slider handles in the same cell as view ``index``, else every slider handle in the notebook."""
-        cell = self.views().nth(index).locator("xpath=ancestor::div[contains(@class,'jp-Cell')][1]")
+        cell = self.views().nth(index).locator(
+            "xpath=ancestor::div[contains(concat(' ', normalize-space(@class), ' '), ' jp-Cell ')][1]")
         handles = cell.locator(SLIDER_HANDLE_SELECTOR)
         if handles.count() == 0:
             handles = self.page.locator(f".jp-Notebook {SLIDER_HANDLE_SELECTOR}")
         return handles
 
-    def drag(self, handle, dx: float) -> None:
+    def drag(self, handle, distance: float) -> None:
+        """Drag a slider handle by ``distance`` px towards larger values (right, or up for vertical sliders)."""
         handle.scroll_into_view_if_needed(timeout=self.timeout_ms)
         box = handle.bounding_box()
         if box is None:
             raise AssertionError("slider handle has no bounding box (not displayed)")
+        vertical = handle.evaluate("(h) => !!h.closest('.widget-vslider')")
         x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
         m = self.page.mouse
         m.move(x, y)
         m.down()
-        m.move(x + dx, y, steps=8)
+        if vertical:
+            m.move(x, y - distance, steps=8)
+        else:
+            m.move(x + distance, y, steps=8)
         m.up()
 
     def slider_readout(self, handle) -> str:
@@ -631,27 +702,33 @@ class LabPage:
         )
 
     def wait_src_change(self, index: int, old_src: str, timeout_s: float) -> None:
-        self.views().nth(index).wait_for(state="attached", timeout=self.timeout_ms)
-        self.page.wait_for_function(
-            """([sel, i, old]) => { const v = document.querySelectorAll('.jp-Notebook ' + sel)[i];
-                                    return v && v.src && v.src !== old && v.complete; }""",
+        """Wait until view ``index`` shows a new src, or stop early when the kernel reports an error outside
+        cell outputs (a failing callback would otherwise only show as a time-out)."""
+        self._wait(
+            """(() => { const [sel, i, old] = a; const v = document.querySelectorAll('.jp-Notebook ' + sel)[i];
+                        if (v && v.src && v.src !== old && v.complete) return true;
+                        return (window.__ck_iopub || []).some((m) => m.parent !== 'execute_request'
+                          && (m.type === 'error' || /Traceback|Error|Exception/.test(m.text || ''))); })()""",
+            "a new frame",
+            timeout_ms=int(timeout_s * 1000),
             arg=[VIEW_SELECTOR, index, old_src],
-            timeout=int(timeout_s * 1000),
-            polling=50,
         )
+        if self.view_src(index) == old_src:
+            raise AssertionError("no new frame")
 
     def wait_src_settled(self, index: int, quiet_s: float = 1.0, timeout_s: float = 60.0) -> None:
         """Wait until view ``index`` has shown the same src for ``quiet_s`` (the last queued frame arrived)."""
-        self.page.wait_for_function(
-            """([sel, i, quietMs]) => {
-                 const v = document.querySelectorAll('.jp-Notebook ' + sel)[i];
-                 if (!v) return false;
-                 const now = performance.now();
-                 if (window.__ck_src !== v.src) { window.__ck_src = v.src; window.__ck_since = now; return false; }
-                 return v.complete && now - window.__ck_since >= quietMs; }""",
+        self._wait(
+            """(() => { const [sel, i, quietMs] = a; const v = document.querySelectorAll('.jp-Notebook ' + sel)[i];
+                        if (!v) return false;
+                        const now = performance.now();
+                        if (window.__ck_src !== v.src) {
+                          window.__ck_src = v.src; window.__ck_since = now; return false;
+                        }
+                        return v.complete && now - window.__ck_since >= quietMs; })()""",
+            "the view to settle",
+            timeout_ms=int(timeout_s * 1000),
             arg=[VIEW_SELECTOR, index, quiet_s * 1000],
-            timeout=int(timeout_s * 1000),
-            polling=100,
         )
 
 
@@ -665,19 +742,20 @@ def _strip_ansi(s: str) -> str:
 # The whole per-notebook check
 # --------------------------------------------------------------------------------------------------------------
 
-# Lines in the server log (which receives the kernels' own stderr) that mean a callback failed: exceptions in
-# widget callbacks never reach a cell output, ipykernel logs them there.
+# Text in the server log that means something broke on the server side or a kernel died there (the kernels'
+# own Python tracebacks go to the page over iopub, see LabPage.kernel_errors).
 LOG_ERROR_MARKERS = ("Traceback (most recent call last)", "Exception in comm", "Segmentation fault")
 
 
 def exercise_notebook(page, server: LabServer, path: str, expect_view: bool, artifacts: Path,
-                      drag_px: float = 40.0, frame_timeout_s: float = 60.0) -> dict:
+                      drag_px: float = 40.0, frame_timeout_s: float = 30.0) -> dict:
     """Open ``path``, run all cells, check for errors, check every 3D view before and after dragging a slider.
 
     Raises AssertionError with the reason on the first failed check.  Screenshots and frames go to
     ``artifacts``; the returned dict (also written as report.json there) has the timings and frame stats.
     """
-    artifacts.mkdir(parents=True, exist_ok=True)
+    shutil.rmtree(artifacts, ignore_errors=True)  # no stale screenshots from an earlier run
+    artifacts.mkdir(parents=True)
     t0 = time.monotonic()
     log0 = server.log_size()
     lp = LabPage(page, server, path)
@@ -693,12 +771,14 @@ def exercise_notebook(page, server: LabServer, path: str, expect_view: bool, art
             pass
 
     try:
-        lp.open()
+        report["open"] = lp.open()
         lap("open_s")
         cells = lp.run_all()
         lap("run_all_s")
         lp.wait_widgets_rendered()
         report["stderr"] = lp.stderr_outputs(cells)
+        for text in report["stderr"]:  # not an error, but students see it: say so in pytest's summary
+            warnings.warn(f"{path}: stderr output in {text[:500]}", UserWarning, stacklevel=2)
         errors = lp.errors(cells)
         assert not errors, f"{path}: cells show errors:\n" + "\n\n".join(errors)
 
@@ -736,8 +816,10 @@ def exercise_notebook(page, server: LabServer, path: str, expect_view: bool, art
             try:
                 lp.wait_src_change(i, before["src"], frame_timeout_s)
             except Exception as exc:
+                said = "\n".join(lp.kernel_errors())
+                said = f"; the kernel said:\n{said}" if said else ""
                 raise AssertionError(f"{path}: view {i} showed no new frame within {frame_timeout_s:.0f} s "
-                                     f"after the slider moved {readout0} -> {readout1}") from exc
+                                     f"after the slider moved {readout0} -> {readout1} ({exc}){said}") from exc
             v["first_new_frame_s"] = round(time.monotonic() - t_drag, 3)
             lp.wait_src_settled(i, timeout_s=frame_timeout_s)
             after = lp.read_view(i)
@@ -758,6 +840,8 @@ def exercise_notebook(page, server: LabServer, path: str, expect_view: bool, art
 
         errors = lp.errors()
         assert not errors, f"{path}: errors shown after moving the sliders:\n" + "\n\n".join(errors)
+        errors = lp.kernel_errors()
+        assert not errors, f"{path}: the kernel reported errors outside cell outputs:\n" + "\n\n".join(errors)
         log = server.log_since(log0)
         bad = [m for m in LOG_ERROR_MARKERS if m in log]
         assert not bad, f"{path}: the kernel/server log shows {bad}:\n{log[-4000:]}"

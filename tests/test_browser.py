@@ -310,8 +310,12 @@ def test_lab_setup(lab):
     spec = lab.api("GET", "api/kernelspecs")["kernelspecs"]["python3"]["spec"]
     assert spec["argv"][0] == sys.executable
     settings = lab.api("GET", "lab/api/settings/@jupyterlab/apputils-extension:kernels-settings")
-    mode = settings.get("settings", {}).get("commsOverSubshells", "perCommTarget")
-    assert mode != "disabled", "Lab runs comms on the main thread: the subshell trap would go unnoticed"
+    # The user's value, else the schema default (which an overrides.json in the environment would change).
+    default = settings["schema"]["properties"]["commsOverSubshells"]["default"]
+    mode = settings["settings"].get("commsOverSubshells", default)
+    assert mode in ("perComm", "perCommTarget"), (
+        f"commsOverSubshells is {mode!r}: Lab runs widget comms on the main thread, the subshell trap would go "
+        "unnoticed; these tests must run with Lab's default")
 
 
 @pytest.mark.browser
@@ -329,7 +333,9 @@ def test_harness_demo_notebook(page, lab):
 @pytest.mark.browser
 def test_harness_detects_callback_thread_rendering(page, lab):
     """The same view rendering on the comm's subshell thread must be flagged (black or noise frames)."""
-    with pytest.raises(AssertionError, match=r"after moving the slider .* is implausible") as info:
+    # Black/noise frames, or none at all if the broken context hangs or kills the render: either is caught.
+    caught = r"after moving the slider .* is implausible|showed no new frame"
+    with pytest.raises(AssertionError, match=caught) as info:
         _lab.exercise_notebook(page, lab, DEMO_BROKEN, expect_view=True, artifacts=ARTIFACTS / "demo-broken")
     print(info.value)
 
