@@ -17,6 +17,7 @@ dependencies:
   - ipywidgets>=8.1
   - ipyevents>=2.0
   - pyvista>=0.44
+  - pillow>=9
   - trame
   - trame-vtk
   - trame-vuetify

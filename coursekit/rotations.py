@@ -20,7 +20,7 @@ import warnings
 
 import numpy as np
 
-from ._checks import as_float_array, check_angles, check_last_axis, check_matrices, check_vectors
+from ._checks import as_float_array, broadcast_shapes, check_angles, check_last_axis, check_matrices, check_vectors
 
 __all__ = [
     "GimbalLockWarning",
@@ -115,7 +115,7 @@ def rot_axis(axis, angle) -> np.ndarray:
     if np.any(norm < 1e-12):
         raise ValueError("axis must be a nonzero vector: a rotation about (0, 0, 0) is undefined")
     n = a / norm[..., None]
-    shape = np.broadcast_shapes(n.shape[:-1], t.shape)
+    shape = broadcast_shapes({"axis": n.shape[:-1], "angle": t.shape})
     n = np.broadcast_to(n, shape + (3,))
     t = np.broadcast_to(t, shape)
     x, y, z = n[..., 0], n[..., 1], n[..., 2]
@@ -198,6 +198,7 @@ def matrix_to_euler(R, *, return_locked: bool = False, lock_tol: float = 1e-8):
     theta1 = np.where(locked, np.arctan2(m[..., 2, 1], m[..., 2, 2]), np.arctan2(m[..., 0, 2], -m[..., 0, 1]))
     theta3 = np.where(locked, 0.0, np.arctan2(m[..., 2, 0], m[..., 1, 0]))
     angles = np.stack([theta1, theta2, theta3], axis=-1)
+    angles = np.where(angles <= -np.pi, angles + 2.0 * np.pi, angles)  # atan2(-0.0, x<0) = -π; keep (−π, π]
     if return_locked:
         return angles, locked
     if np.any(locked):

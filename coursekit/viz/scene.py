@@ -225,7 +225,8 @@ def arc_points(p0: Any, p1: Any, n: int = 48) -> np.ndarray:
     with np.errstate(invalid="ignore", divide="ignore"):
         slerp = (np.sin((1.0 - t) * omega) * A + np.sin(t * omega) * B) / np.where(small, 1.0, sin)
     lerp = (1.0 - t) * A + t * B  # nearly equal directions: the chord is the arc
-    lerp = lerp / np.linalg.norm(lerp, axis=-1, keepdims=True)
+    with np.errstate(invalid="ignore", divide="ignore"):  # (zero only for opposite ones, not used there)
+        lerp = lerp / np.linalg.norm(lerp, axis=-1, keepdims=True)
     out = np.where(small, np.where(cos > 0, lerp, half), slerp)
     return out
 
@@ -365,7 +366,7 @@ class Bones(Piece):
         return [
             self._add_mesh(
                 plotter, self.mesh, scalars="rgb", rgb=True, show_edges=self._edges, edge_color=EDGE_COLOR,
-                line_width=1, opacity=self._opacity,
+                line_width=1, opacity=self._opacity, ambient=0.3, diffuse=0.75,
             )
         ]
 
@@ -594,7 +595,8 @@ class Mesh(Piece):
             if scalar_bar:
                 title = scalar_bar if isinstance(scalar_bar, str) else "value"
                 self._kwargs["scalar_bar_args"] = dict(title=title, color="black", vertical=True,
-                                                       position_x=0.86, position_y=0.15, height=0.7, width=0.07)
+                                                       position_x=0.89, position_y=0.2, height=0.6, width=0.05,
+                                                       title_font_size=12, label_font_size=11, fmt="%.2f")
         else:
             self._kwargs.update(color=_rgb(color, "color"))
 

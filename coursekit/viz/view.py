@@ -1,6 +1,6 @@
 """The interactive 3D view: an off-screen pyvista plotter whose frames go, as JPEG, into an ``ipywidgets.Image``.
 
-Why this design (``docs``/stack notes): pyvista's own Jupyter backends either need a second server (trame,
+Why this design: pyvista's own Jupyter backends either need a second server (trame,
 dead once the kernel exits and awkward behind a URL prefix) or ship the whole scene to the page on every update
 (html: megabytes at 100k triangles). A rendered frame is ~30 KB of JPEG, travels over the widget comm like any
 widget value, and looks the same in JupyterLab, under nbval/nbconvert and behind JupyterHub/Binder.
@@ -17,8 +17,7 @@ from __future__ import annotations
 import asyncio
 import base64
 import io
-import threading
-from typing import Any, Callable, Iterable, Sequence
+from typing import Any, Callable, Sequence
 
 import numpy as np
 import pyvista as pv
@@ -28,6 +27,8 @@ from vtkmodules.vtkCommonCore import vtkUnsignedCharArray
 
 import ipywidgets as widgets
 
+from .. import arcball as _arcball
+from .. import quaternions as _quaternions
 from .._checks import as_float_array, check_vectors, shape_str
 from ._mainthread import Renderable
 from .scene import Piece
@@ -65,12 +66,11 @@ def make_theme(background: Any = "white", anti_aliasing: bool | str = False) -> 
 def pixels_to_normalized(px: float, py: float, width: int, height: int) -> tuple[float, float]:
     """Pixel coordinates (origin top left, y down) → the arcball's normalized coordinates (y up).
 
-    The unit circle is inscribed in the view's shorter side, centred on the view, so the ball stays round in a
-    wide view: ``x = (2 px − w) / s``, ``y = (h − 2 py) / s`` with ``s = min(w, h)``. A square view maps to
-    ``[−1, 1]²``.
+    :func:`coursekit.arcball.pixels_to_normalized` for one point: the unit circle is inscribed in the view's
+    shorter side, centred on the view, so the ball stays round in a wide view. A square view maps to ``[−1, 1]²``.
     """
-    s = float(min(width, height))
-    return (2.0 * px - width) / s, (height - 2.0 * py) / s
+    x, y = _arcball.pixels_to_normalized(px, py, width, height)
+    return float(x), float(y)
 
 
 def _size(size: Any) -> tuple[int, int]:
@@ -89,6 +89,21 @@ def _vec3(x: Any, name: str) -> np.ndarray:
     if v.shape != (3,):
         raise ValueError(f"{name} must be one 3-vector, got shape {shape_str(v.shape)}")
     return v
+
+
+def _camera_triple(value: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``(position, focal_point, up)`` checked: three 3-vectors, position ≠ focal point, up not along the view."""
+    try:
+        pos, focal, up = value
+    except (TypeError, ValueError):
+        raise ValueError("camera must be (position, focal_point, up), three 3-vectors") from None
+    pos, focal, up = _vec3(pos, "camera position"), _vec3(focal, "camera focal_point"), _vec3(up, "camera up")
+    d = pos - focal
+    if np.linalg.norm(d) < 1e-12:
+        raise ValueError("camera position and focal_point must differ")
+    if np.linalg.norm(np.cross(d, up)) <= 1e-9 * np.linalg.norm(d) * np.linalg.norm(up):
+        raise ValueError("camera up must not be parallel to the viewing direction (or zero)")
+    return pos, focal, up
 
 
 class View(Renderable):
@@ -118,20 +133,30 @@ class View(Renderable):
         static_fallback: bool = True,
     ) -> None:
         super().__init__(loop)
+        self.plotter = None
+        self._pieces: list[Piece] = []
+        self._dom_events: list = []
+        self._closed = True  # until the plotter exists (so a failed __init__ leaves nothing to close)
+        # every argument is checked before a GL context is made
         self.size = _size(size)
         if not (isinstance(quality, (int, np.integer)) and 1 <= quality <= 100):
             raise ValueError(f"quality must be an integer JPEG quality between 1 and 100, got {quality!r}")
+        from .scene import _rgb
+
+        _rgb(background, "background")
+        start_camera = None if camera is None else _camera_triple(camera)
+        theme = make_theme(background, anti_aliasing)
         self.quality = int(quality)
         self.static_fallback = bool(static_fallback)
+        self._closed = False
         self.plotter = pv.Plotter(off_screen=True, window_size=list(self.size),
-                                  theme=make_theme(background, anti_aliasing))
+                                  theme=theme)
         self._render_window = self.plotter.render_window
         self._renderer = self.plotter.renderer
         self._pixels = vtkUnsignedCharArray()
         self._frame: np.ndarray | None = None
         self._jpeg: bytes = b""
         self._camera_set = False
-        self._pieces: list[Piece] = []
         self._drag_handler: Callable[[str, float, float], Any] | None = None
         self._orbit_with_shift = True
         self._drag: dict | None = None
@@ -141,11 +166,10 @@ class View(Renderable):
         self.image = widgets.Image(format="jpeg", width=w, height=h,
                                    layout=widgets.Layout(width=f"{w}px", height=f"{h}px"))
         self.image.add_class(VIEW_CSS_CLASS)
-        self._dom_events: list = []
         if interactive:
             self._attach_mouse()
-        if camera is not None:
-            self.camera_position = camera
+        if start_camera is not None:
+            self.camera_position = start_camera
         for piece in pieces:
             self.add(piece)
 
@@ -180,15 +204,7 @@ class View(Renderable):
 
     @camera_position.setter
     def camera_position(self, value: Any) -> None:
-        try:
-            pos, focal, up = value
-        except (TypeError, ValueError):
-            raise ValueError("camera must be (position, focal_point, up), three 3-vectors") from None
-        pos, focal, up = _vec3(pos, "camera position"), _vec3(focal, "camera focal_point"), _vec3(up, "camera up")
-        if np.linalg.norm(pos - focal) < 1e-12:
-            raise ValueError("camera position and focal_point must differ")
-        if np.linalg.norm(np.cross(pos - focal, up)) < 1e-9 * np.linalg.norm(pos - focal) * max(np.linalg.norm(up), 1e-300):
-            raise ValueError("camera up must not be parallel to the viewing direction (or zero)")
+        pos, focal, up = _camera_triple(value)
         cam = self._renderer.GetActiveCamera()
         cam.SetPosition(*pos)
         cam.SetFocalPoint(*focal)
@@ -198,10 +214,12 @@ class View(Renderable):
         self._camera_set = True
         self.invalidate()
 
-    def reset_camera(self, direction: Any = None, up: Any = None, bounds: Sequence[float] | None = None) -> None:
+    def reset_camera(self, direction: Any = None, up: Any = None, bounds: Sequence[float] | None = None,
+                     zoom: float = 1.2) -> None:
         """Frame the visible pieces (or ``bounds`` = (xmin, xmax, ymin, ymax, zmin, zmax)).
 
         The camera looks at the centre from ``direction`` (default the lecture's (3, 4, 6)) with ``up`` (default y).
+        VTK fits the bounding box's enclosing sphere, which leaves wide margins; ``zoom`` (> 1 closer) tightens it.
         """
         d = _vec3(DEFAULT_DIRECTION if direction is None else direction, "direction")
         u = _vec3(DEFAULT_UP if up is None else up, "up")
@@ -225,6 +243,10 @@ class View(Renderable):
         cam.SetPosition(*(centre + d / np.linalg.norm(d)))
         cam.SetViewUp(*u)
         self._renderer.ResetCamera(*b)
+        z = float(as_float_array(zoom, "zoom"))
+        if not z > 0:
+            raise ValueError(f"zoom must be > 0, got {zoom!r}")
+        cam.Dolly(z)
         cam.OrthogonalizeViewUp()
         self._renderer.camera_set = True  # (reading plotter.camera would reset an unset camera)
         self._camera_set = True
@@ -438,11 +460,9 @@ class View(Renderable):
                 self._drag = None
 
     def _orbit_drag(self, drag: dict, x: float, y: float) -> None:
-        from coursekit import arcball, quaternions
-
-        p0 = arcball.project_to_sphere(*drag["p0"])
-        p1 = arcball.project_to_sphere(x, y)
-        R_view = quaternions.to_matrix(arcball.arcball_rotation(p0, p1))[:3, :3]
+        p0 = _arcball.project_to_sphere(*drag["p0"])
+        p1 = _arcball.project_to_sphere(x, y)
+        R_view = _quaternions.to_matrix(_arcball.arcball_rotation(p0, p1))[:3, :3]
         self._orbit_from(drag["start"], drag["C"], R_view)
 
     # -- display and lifetime -----------------------------------------------------------------------------
@@ -466,6 +486,8 @@ class View(Renderable):
         if self._closed:
             return
         self._closed = True
+        if self.plotter is None:
+            return
         for ev in self._dom_events:
             ev.close()
         self._dom_events = []

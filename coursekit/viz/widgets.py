@@ -20,6 +20,7 @@ is handed to the main thread, and several such changes before it gets there are 
 
 from __future__ import annotations
 
+import base64
 import contextlib
 import inspect
 import io
@@ -255,6 +256,9 @@ class Controls:
                 v.request_render()
         data = dict(self.box._repr_mimebundle_(include=include, exclude=exclude) or {})
         data["text/plain"] = repr(self)
+        first = self.views[0]
+        if getattr(first, "static_fallback", False) and getattr(first, "jpeg", b""):
+            data["image/jpeg"] = base64.b64encode(first.jpeg).decode("ascii")  # for renderers without widgets
         return data
 
     def __repr__(self) -> str:
