@@ -28,6 +28,6 @@ dependencies:
   - pytest-xdist>=3.5
   - nbval>=0.11
   - hypothesis>=6.100
-  - scipy>=1.11
+  - scipy>=1.14
   - playwright>=1.45
   - tomli>=2

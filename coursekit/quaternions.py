@@ -69,6 +69,8 @@ __all__ = [
 
 # Temporaries of this many elements (64 KiB) stay in the CPU cache; see _blockwise.
 _BLOCK = 8192
+# rotate() with one quaternion: rows of points per small matrix product (no temporaries there).
+_MATMUL_BLOCK = 32768
 
 
 # --------------------------------------------------------------------------------------------------
@@ -126,6 +128,13 @@ def _unit(q, name: str) -> np.ndarray:
 
 def _dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return a[..., 0] * b[..., 0] + a[..., 1] * b[..., 1] + a[..., 2] * b[..., 2] + a[..., 3] * b[..., 3]
+
+
+def _tolerance(atol, what: str) -> float:
+    tol = as_float_array(atol, "atol")
+    if tol.ndim or tol < 0:
+        raise ValueError(f"atol must be a single nonnegative number ({what}), got {atol!r}")
+    return float(tol)
 
 
 # --------------------------------------------------------------------------------------------------
@@ -366,7 +375,7 @@ def from_matrix(R, *, atol: float = 1e-6) -> np.ndarray:
     ``ValueError``.
     """
     m = check_matrices(R, "R", sizes=(3, 4))
-    tol = as_float_array(atol, "atol")
+    tol = _tolerance(atol, "an absolute error of matrix entries")
     if m.shape[-1] == 4 and m.size:
         bottom = np.abs(m[..., 3, :] - np.array([0.0, 0.0, 0.0, 1.0])).max(axis=-1)
         if np.any(bottom > tol):
@@ -415,7 +424,7 @@ def rotate(q, points) -> np.ndarray:
     Computed without the two quaternion products: for a unit ``q = (w, u)``,
     ``q p q̄ = p + 2w (u × p) + 2 u × (u × p)``, i.e. ``t = 2 u × p``, ``p' = p + w t + u × t``
     (``q`` is normalized first, by using ``2/‖q‖²`` in place of 2). A single ``q`` is turned into
-    its 3×3 matrix and applied with one matrix product instead.
+    its 3×3 matrix and applied with matrix products instead.
 
     ``q`` ``(..., 4)`` and ``points`` ``(..., 3)`` broadcast: one ``q`` and ``(N, 3)`` points,
     ``(N, 4)`` and ``(N, 3)`` pairwise, or ``(M, 1, 4)`` and ``(N, 3)`` for every pair → ``(M, N, 3)``.
@@ -424,15 +433,19 @@ def rotate(q, points) -> np.ndarray:
     p = check_vectors(points, "points")
     shape = broadcast_shapes({"q": a.shape[:-1], "points": p.shape[:-1]})
     if a.size == 4 and p.ndim > 1:
-        # One rotation for many points: its 3×3 matrix, one small matrix product per block.
+        # One rotation for many points: its 3×3 matrix, applied as matrix products of a few
+        # thousand rows each (one huge product lets BLAS start threads, which is erratic, up to
+        # 20× slower, on a busy machine).
         R = np.empty((4, 4))
         _to_matrix_kernel(a.reshape(4), R)
         RT = np.ascontiguousarray(R[:3, :3].T)
-
-        def apply_matrix(p, out):
-            np.matmul(p, RT, out=out)
-
-        return _blockwise(apply_matrix, [(np.broadcast_to(p, shape + (3,)), 1)], shape, (3,))
+        pts = np.broadcast_to(p, shape + (3,)).reshape(-1, 3)
+        out = np.empty(shape + (3,))
+        flat_out = out.reshape(-1, 3)
+        for start in range(0, len(pts), _MATMUL_BLOCK):
+            block = slice(start, start + _MATMUL_BLOCK)
+            np.matmul(pts[block], RT, out=flat_out[block])
+        return out
     return _blockwise(_rotate_kernel, [(a, 1), (p, 1)], shape, (3,))
 
 
@@ -570,7 +583,4 @@ def same_rotation(q1, q2, atol: float = 1e-8) -> np.ndarray:
     ``angle_between(q1, q2) <= atol``; ``q`` and ``−q`` count as the same. Use this (not ``==`` or
     ``np.allclose`` on the quaternions) to compare orientations.
     """
-    tol = as_float_array(atol, "atol")
-    if tol.ndim or tol < 0:
-        raise ValueError(f"atol must be a nonnegative number (radians), got {atol!r}")
-    return angle_between(q1, q2) <= tol
+    return angle_between(q1, q2) <= _tolerance(atol, "radians")

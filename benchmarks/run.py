@@ -1,0 +1,245 @@
+"""coursekit's speed, each case beside a peer measured in the same process.
+
+Run:  make benchmark        (or  .venv/bin/python benchmarks/run.py [--quick] [--json out.json] [case ...])
+
+Every figure is the median of several repeats, since these machines are shared and noisy. A case
+prints coursekit's time, the peer's time and the ratio peer / coursekit (> 1: coursekit is faster),
+and checks its goal; the script exits non-zero if a goal is missed, so a regression is visible.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import subprocess
+import sys
+import time
+from pathlib import Path
+from typing import Callable
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+
+def median_time(fn: Callable[[], object], repeats: int = 7, warmup: int = 1) -> float:
+    """Median wall time of ``fn()`` in seconds over ``repeats`` runs, after ``warmup`` runs."""
+    for _ in range(warmup):
+        fn()
+    samples = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        fn()
+        samples.append(time.perf_counter() - t0)
+    return statistics.median(samples)
+
+
+class Result(dict):
+    """One row: case, coursekit seconds, peer name and seconds, goal text, goal met."""
+
+
+def _row(case, ours, peer_name, peer, goal, ok, **extra) -> Result:
+    return Result(case=case, coursekit_s=ours, peer=peer_name, peer_s=peer,
+                  ratio=(peer / ours if ours and peer else None), goal=goal, ok=bool(ok), **extra)
+
+
+# ---------------------------------------------------------------------------------------- quaternions
+def bench_quaternions(n: int, repeats: int) -> list[Result]:
+    from scipy.spatial.transform import Rotation
+
+    from coursekit import quaternions as Q
+
+    rng = np.random.default_rng(1)
+    qa = Q.normalize(rng.normal(size=(n, 4)))
+    qb = Q.normalize(rng.normal(size=(n, 4)))
+    pts = rng.normal(size=(n, 3))
+    t = rng.uniform(0, 1, n)
+    ra = Rotation.from_quat(qa, scalar_first=True)
+    rb = Rotation.from_quat(qb, scalar_first=True)
+
+    def scipy_slerp():
+        # What scipy's Slerp does per pair: (rb ra⁻¹)^t ra through the rotation vector.
+        delta = rb * ra.inv()
+        return Rotation.from_rotvec(delta.as_rotvec() * t[:, None]) * ra
+
+    rows = []
+    for label, ours, peer in [
+        ("quaternion multiply", lambda: Q.multiply(qa, qb), lambda: ra * rb),
+        ("quaternion rotate", lambda: Q.rotate(qa, pts), lambda: ra.apply(pts)),
+        ("quaternion slerp", lambda: Q.slerp(qa, qb, t), scipy_slerp),
+    ]:
+        a, b = median_time(ours, repeats), median_time(peer, repeats)
+        rows.append(_row(f"{label} (n={n:.0e})", a, "scipy Rotation", b, "not slower than scipy", a <= b * 1.05))
+    return rows
+
+
+# ---------------------------------------------------------------------------------------- FK
+def bench_forward_kinematics(n_poses: int, n_bones: int, repeats: int) -> list[Result]:
+    from coursekit import rotations as R
+    from coursekit.skeleton import forward_kinematics, random_skeleton
+
+    rng = np.random.default_rng(2)
+    sk = random_skeleton(n_bones, rng)
+    angles = rng.uniform(-np.pi, np.pi, (n_poses, n_bones, 3))
+
+    def per_pose_loop():
+        # The textbook loop: one pose at a time, one bone at a time, the FK formula as written.
+        rest, inv = sk.rest_transforms, R.rigid_inverse(sk.rest_transforms)
+        out = np.empty((n_poses, n_bones, 4, 4))
+        for p in range(n_poses):
+            for i in sk.order:
+                local = rest[i] @ R.rot_x(angles[p, i, 2]) @ R.rot_z(angles[p, i, 1]) @ R.rot_x(angles[p, i, 0]) @ inv[i]
+                out[p, i] = local if sk.parents[i] < 0 else out[p, sk.parents[i]] @ local
+        return out
+
+    ours = median_time(lambda: forward_kinematics(sk, angles), repeats)
+    peer = median_time(per_pose_loop, 3)
+    return [_row(f"forward kinematics ({n_poses} poses x {n_bones} bones)", ours, "per-pose loop", peer,
+                 "<= 50 ms", ours <= 0.050)]
+
+
+# ---------------------------------------------------------------------------------------- LBS
+def bench_skinning(n_vertices: int, n_bones: int, repeats: int) -> list[Result]:
+    from coursekit.rotations import euler_to_matrix
+    from coursekit.skinning import linear_blend_skinning
+
+    rng = np.random.default_rng(3)
+    rest = rng.normal(size=(n_vertices, 3))
+    w = rng.random((n_vertices, n_bones)) ** 4
+    w /= w.sum(axis=1, keepdims=True)
+    T = euler_to_matrix(rng.uniform(-1, 1, (n_bones, 3)))
+    T[:, :3, 3] = rng.normal(size=(n_bones, 3))
+
+    def textbook():
+        # v_i = Σ_j w_ij T_j v̂_i, evaluated as written: every bone transforms every vertex.
+        vh = np.concatenate([rest, np.ones((n_vertices, 1))], axis=1)
+        per_bone = np.einsum("jab,vb->jva", T[:, :3, :], vh)
+        return np.einsum("vj,jva->va", w, per_bone)
+
+    ours = median_time(lambda: linear_blend_skinning(rest, T, w), repeats)
+    peer = median_time(textbook, repeats)
+    return [_row(f"linear blend skinning ({n_vertices} vertices, {n_bones} bones)", ours,
+                 "textbook einsum", peer, "<= 15 ms per frame", ours <= 0.015)]
+
+
+# ---------------------------------------------------------------------------------------- IK
+def _arc_targets(n: int) -> np.ndarray:
+    phi = np.linspace(0.0, np.pi / 2, n)
+    centre, radius = np.array([1.2, 0.6, 0.0]), 0.9
+    return centre + radius * np.stack([np.cos(phi), np.sin(phi), np.zeros(n)], axis=1)
+
+
+def bench_ik(n_targets: int, repeats: int) -> list[Result]:
+    from scipy.optimize import least_squares
+
+    from coursekit.ik import solve_ik
+    from coursekit.skeleton import robot_arm, tip_positions
+
+    arm = robot_arm(4)
+    length = float(arm.lengths.sum())
+    targets = _arc_targets(n_targets)
+    end = arm.n_bones - 1
+    lo, hi = arm.limits[..., 0].reshape(-1), arm.limits[..., 1].reshape(-1)
+    free = lo < hi  # robot_arm locks the twists: scipy gets the same free angles
+
+    # A start near the first target: the lecture's arm bent into a gentle curve.
+    start = np.zeros((arm.n_bones, 3))
+    start[:, 1] = 0.3
+
+    def track_coursekit():
+        a, errors = start, []
+        for x_t in targets:
+            res = solve_ik(arm, [end], x_t[None], a)
+            a = res.angles
+            errors.append(np.linalg.norm(tip_positions(arm, a, [end])[0] - x_t))
+        return np.array(errors)
+
+    def track_scipy():
+        p, errors = start.reshape(-1)[free].copy(), []
+        full = start.reshape(-1).copy()
+
+        def residual(x, x_t):
+            full[free] = x
+            return tip_positions(arm, full.reshape(-1, 3), [end])[0] - x_t
+
+        for x_t in targets:
+            p = least_squares(residual, p, bounds=(lo[free], hi[free]), args=(x_t,), method="trf",
+                              xtol=1e-12, ftol=1e-12, gtol=1e-12).x
+            errors.append(np.linalg.norm(residual(p, x_t)))
+        return np.array(errors)
+
+    err_ours, err_peer = track_coursekit(), track_scipy()
+    ours = median_time(track_coursekit, repeats, warmup=0)
+    peer = median_time(track_scipy, repeats, warmup=0)
+    worst = float(err_ours.max() / length)
+    return [_row(f"IK tracking {n_targets} arc targets (4-joint arm, warm-started)", ours,
+                 "scipy least_squares (trf)", peer, "every target within 1e-4 of arm length",
+                 worst <= 1e-4, worst_error_over_length=worst,
+                 peer_worst_error_over_length=float(err_peer.max() / length))]
+
+
+# ---------------------------------------------------------------------------------------- import
+def bench_import(repeats: int) -> list[Result]:
+    def run(code):
+        samples = []
+        for _ in range(repeats):
+            t0 = time.perf_counter()
+            subprocess.run([sys.executable, "-c", code], check=True, cwd=ROOT)
+            samples.append(time.perf_counter() - t0)
+        return statistics.median(samples)
+
+    baseline = run("pass")
+    numpy_t = run("import numpy")
+    ours = run("import coursekit, coursekit.rotations, coursekit.quaternions, coursekit.skeleton, "
+               "coursekit.ik, coursekit.splines, coursekit.skinning, coursekit.morph, coursekit.arcball, "
+               "coursekit.matrix_stack")
+    return [_row("import coursekit + all math modules (process wall time)", ours, "import numpy", numpy_t,
+                 "< 0.3 s", ours < 0.3, interpreter_start_s=baseline)]
+
+
+# ---------------------------------------------------------------------------------------- main
+CASES = {
+    "quaternions": lambda q: bench_quaternions(10**5 if q else 10**6, 3 if q else 7),
+    "fk": lambda q: bench_forward_kinematics(1000, 50, 3 if q else 9),
+    "skinning": lambda q: bench_skinning(100_000, 20, 3 if q else 15),
+    "ik": lambda q: bench_ik(100, 1 if q else 3),
+    "import": lambda q: bench_import(3 if q else 9),
+}
+
+
+def _fmt_s(s):
+    return "-" if s is None else (f"{s * 1e3:8.2f} ms" if s < 1 else f"{s:8.3f} s ")
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("cases", nargs="*", help=f"cases to run, of {', '.join(CASES)} (default: all)")
+    ap.add_argument("--quick", action="store_true", help="smaller sizes and fewer repeats (a smoke run)")
+    ap.add_argument("--json", type=Path, help="also write the rows as JSON here")
+    args = ap.parse_args(argv)
+    unknown = [c for c in args.cases if c not in CASES]
+    if unknown:
+        ap.error(f"unknown case(s) {unknown}; choose from {', '.join(CASES)}")
+    rows: list[Result] = []
+    for name in args.cases or CASES:
+        rows += CASES[name](args.quick)
+    width = max(len(r["case"]) for r in rows)
+    print(f"{'case':<{width}}  {'coursekit':>11}  {'peer':>11}  {'peer/ck':>7}  goal")
+    for r in rows:
+        ratio = "-" if r["ratio"] is None else f"{r['ratio']:6.2f}x"
+        mark = "ok" if r["ok"] else "MISSED"
+        print(f"{r['case']:<{width}}  {_fmt_s(r['coursekit_s'])}  {_fmt_s(r['peer_s'])}  {ratio:>7}  "
+              f"{r['goal']} [{mark}] (peer: {r['peer']})")
+        for k, v in r.items():
+            if k not in {"case", "coursekit_s", "peer", "peer_s", "ratio", "goal", "ok"}:
+                print(f"{'':<{width}}    {k} = {v:.3g}" if isinstance(v, float) else f"    {k} = {v}")
+    if args.json:
+        args.json.write_text(json.dumps(rows, indent=2))
+    return 0 if all(r["ok"] for r in rows) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
