@@ -23,11 +23,13 @@ from __future__ import annotations
 import base64
 import contextlib
 import inspect
+import itertools
 import io
 import math
 import sys
 import threading
 import traceback
+import weakref
 from typing import Any, Callable, Sequence
 
 import numpy as np
@@ -46,7 +48,19 @@ __all__ = [
     "Controls",
     "side_by_side",
     "PlotView",
+    "all_controls",
 ]
+
+# Every Controls made in this kernel, so a test can sweep every slider of a notebook (weak: closing frees them).
+_ALL_CONTROLS: "weakref.WeakSet[Controls]" = weakref.WeakSet()
+
+
+_SERIAL = itertools.count()
+
+
+def all_controls() -> list["Controls"]:
+    """Every live :class:`Controls` in this kernel, oldest first (the sweep test sets each slider to min/mid/max)."""
+    return sorted(_ALL_CONTROLS, key=lambda c: c._serial)
 
 
 class AngleSlider(widgets.FloatSlider):
@@ -176,6 +190,8 @@ class Controls:
             raise ValueError(f"layout must be 'right' or 'below', got {layout!r}")
         for w in self.sliders.values():
             w.observe(self._on_change, names="value")
+        self._serial = next(_SERIAL)
+        _ALL_CONTROLS.add(self)
         if call_now:
             self.apply()
 
