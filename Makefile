@@ -39,8 +39,11 @@ install-test: $(VENV)/.installed-test
 check-system: | $(BIN)/python
 	@$(BIN)/python scripts/check_system.py
 
+# Jupyter refuses to run as root unless told; containers and CI machines often are root.
+LAB_ARGS ?= $(if $(filter 0,$(shell id -u)),--allow-root)
+
 lab: $(VENV)/.installed-lab check-system
-	$(BIN)/jupyter lab --notebook-dir=notebooks
+	$(BIN)/jupyter lab --notebook-dir=notebooks $(LAB_ARGS)
 
 test: $(VENV)/.installed-test check-system
 	$(BIN)/python -m pytest $(PYTEST_ARGS)

@@ -200,6 +200,50 @@ def bench_import(repeats: int) -> list[Result]:
                  "< 0.3 s", ours < 0.3, interpreter_start_s=baseline)]
 
 
+# ---------------------------------------------------------------------------------------- view layer
+def bench_frames(frames: int) -> list[Result]:
+    from coursekit.viz.benchmark import frame_timings
+
+    rows = []
+    for n in (10_000, 100_000):
+        t = frame_timings(n, frames=frames)
+        rows.append(_row(f"slider to new frame, {t.n_triangles} triangles (600x400)", t.view_ms / 1e3,
+                         "raw pyvista update+render+read back", t.raw_ms / 1e3,
+                         "view adds <= 50% to raw", t.ratio <= 1.5, view_over_raw=t.ratio))
+    return rows
+
+
+def bench_notebooks(repeats: int) -> list[Result]:
+    """The notebook suite under nbval as `make test` runs it, beside the same number of empty notebooks."""
+    import tempfile
+
+    import nbformat
+
+    notebooks = sorted((ROOT / "notebooks").glob("*.ipynb"))
+    cmd = [sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", "-n", "2", "--dist", "loadfile",
+           "--nbval-lax", "--nbval-current-env", "-o", "addopts=", "-o", "testpaths="]
+
+    def run(paths):
+        samples = []
+        for _ in range(repeats):
+            t0 = time.perf_counter()
+            subprocess.run(cmd + [str(p) for p in paths], check=True, cwd=ROOT, capture_output=True)
+            samples.append(time.perf_counter() - t0)
+        return statistics.median(samples)
+
+    with tempfile.TemporaryDirectory() as tmp:
+        empties = []
+        for nb_path in notebooks:
+            nb = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell("pass")])
+            nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
+            empties.append(Path(tmp) / nb_path.name)
+            nbformat.write(nb, empties[-1])
+        peer = run(empties)
+    ours = run(notebooks)
+    return [_row(f"all {len(notebooks)} notebooks under nbval (-n 2, wall)", ours,
+                 f"{len(notebooks)} empty notebooks", peer, "<= 60 s wall", ours <= 60.0)]
+
+
 # ---------------------------------------------------------------------------------------- main
 CASES = {
     "quaternions": lambda q: bench_quaternions(10**5 if q else 10**6, 3 if q else 7),
@@ -207,6 +251,8 @@ CASES = {
     "skinning": lambda q: bench_skinning(100_000, 20, 3 if q else 15),
     "ik": lambda q: bench_ik(100, 1 if q else 3),
     "import": lambda q: bench_import(3 if q else 9),
+    "frames": lambda q: bench_frames(8 if q else 30),
+    "notebooks": lambda q: bench_notebooks(1 if q else 3),
 }
 
 
