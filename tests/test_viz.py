@@ -704,6 +704,59 @@ def test_targets_change_count_without_a_new_actor(view):
     assert changed_fraction(view.frame(), f3) > 0.002
 
 
+@pytest.mark.parametrize("smooth", [False, True])
+def test_mesh_takes_new_faces_of_any_count_in_the_same_actor(view, smooth):
+    """A surface whose vertex and triangle counts change (marching cubes under a slider): same dataset and actor,
+    and the frame is what a fresh view of the new mesh shows (the oracle)."""
+    coarse = pv.Sphere(theta_resolution=8, phi_resolution=6)
+    fine = pv.Sphere(radius=0.6, center=(0.8, 0.2, 0.0), theta_resolution=30, phi_resolution=20)
+    camera = [(2.0, 1.5, 3.0), (0.3, 0, 0), (0, 1, 0)]
+    view.camera_position = camera
+    m = view.add(Mesh(np.asarray(coarse.points), coarse.regular_faces, smooth=smooth))
+    actor, mesh = m.actors[0], m.mesh
+    f0 = view.frame()
+    m.update(np.asarray(fine.points), faces=fine.regular_faces)
+    assert m.actors[0] is actor and m.mesh is mesh  # (smooth: the actor draws mesh through a normals filter)
+    assert m.n_points == fine.n_points and mesh.n_cells == fine.n_cells
+    ours = view.frame()
+    assert changed_fraction(ours, f0) > 0.01
+    with View(fresh := Mesh(np.asarray(fine.points), fine.regular_faces, smooth=smooth), size=SIZE,
+              camera=camera) as other:
+        theirs = other.frame()
+    assert np.abs(theirs.astype(int) - ours).mean() < 1.0 and fresh.n_points == m.n_points
+    m.update(points=np.asarray(fine.points) + [0.0, 0.5, 0.0])  # the new count is now the fixed one
+    assert changed_fraction(view.frame(), ours) > 0.01
+    m.update(np.zeros((0, 3)), faces=np.zeros((0, 3), dtype=int))  # an empty surface is allowed
+    assert m.n_points == 0 and mesh.n_cells == 0
+    assert (np.abs(view.frame().astype(int) - WHITE).max(axis=2) <= 8).mean() > 0.999
+
+
+def test_mesh_with_scalars_takes_new_faces_with_new_scalars(view):
+    quad = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]], dtype=float)
+    m = view.add(Mesh(quad, [[0, 1, 2], [0, 2, 3]], scalars=[0.0, 0.0, 1.0, 1.0], cmap="viridis"))
+    view.reset_camera(direction=(0, 0, 1), bounds=(0, 1, 0, 1, 0, 0))
+    f0 = view.frame()
+    tri = quad[:3]
+    m.update(tri, faces=[[0, 1, 2]], scalars=[1.0, 1.0, 1.0])  # all at the top of the kept clim
+    assert m.clim == (0.0, 1.0) and m.n_points == 3
+    np.testing.assert_array_equal(m.mesh.point_data["value"], [1.0, 1.0, 1.0])
+    f1 = view.frame()
+    assert changed_fraction(f1, f0) > 0.05
+    with pytest.raises(ValueError, match="scalars: this Mesh has scalars"):
+        m.update(quad, faces=[[0, 1, 2]])
+    with pytest.raises(ValueError, match=r"scalars must have shape \(4,\)"):
+        m.update(quad, faces=[[0, 1, 2]], scalars=[1.0, 2.0])
+    with pytest.raises(ValueError, match="points: new faces need their points"):
+        m.update(faces=[[0, 1, 2]])
+    with pytest.raises(ValueError, match=r"faces must index the 3 points"):
+        m.update(tri, faces=[[0, 1, 3]], scalars=[0.0, 0.0, 0.0])
+    with pytest.raises(ValueError, match="faces must be an integer array"):
+        m.update(tri, faces=[[0.0, 1.0, 2.0]], scalars=[0.0, 0.0, 0.0])
+    with pytest.raises(ValueError, match="scalars: this Mesh was made without scalars"):
+        Mesh(tri, [[0, 1, 2]]).update(tri, faces=[[0, 1, 2]], scalars=[0.0, 0.0, 0.0])
+    assert m.n_points == 3 and m.mesh.n_cells == 1  # a rejected update changed nothing
+
+
 def test_smooth_mesh_updates_through_the_normals_filter(view):
     sphere = pv.Sphere(theta_resolution=12, phi_resolution=8)
     m = view.add(Mesh(np.asarray(sphere.points), sphere.regular_faces, smooth=True))
@@ -749,3 +802,69 @@ def test_layouts_put_views_and_controls_together(view):
             bind(view, lambda k: None, layout="diagonal", k=widgets.IntSlider())
     finally:
         plot.close()
+
+
+def test_text_draws_greek_letters_with_the_default_font():
+    """VTK's built-in Arial has no Greek: 'θφθφ' would vanish. The default font (DejaVu Sans) draws it."""
+
+    def ink(piece):
+        v = View(piece, size=(200, 60), interactive=False)
+        try:
+            f = v.frame().astype(int)
+        finally:
+            v.close()
+        return int((f.max(axis=2) < 128).sum())
+
+    greek = "θφθφθφ"
+    assert ink(Text(greek, font_size=20)) > 100
+    assert ink(Text(greek, font_size=20, font_file=None)) < 20  # the trap the default avoids
+    assert ink(Text("abc", font_size=20, font_file=None)) > 100
+    with pytest.raises(ValueError, match="font_file"):
+        Text("x", font_file="/no/such/font.ttf")
+
+
+def test_view_angle_widens_the_field_of_view_without_moving_the_camera(view):
+    view.add(Bones([1.0]))
+    view.camera_position = [(0, 0, 4), (0.5, 0, 0), (0, 1, 0)]
+    assert view.view_angle == pytest.approx(30.0)  # VTK's default
+    ink = lambda f: int((np.abs(f.astype(int) - WHITE).max(axis=2) > 40).sum())  # noqa: E731
+    narrow = ink(view.frame())
+    cam = view.camera_position
+    view.view_angle = 60.0
+    assert view.view_angle == pytest.approx(60.0) and view.camera_position == cam
+    wide = ink(view.frame())
+    # tan(15°) / tan(30°) ≈ 0.46: the bone covers about a fifth of the pixels it covered
+    assert 0.1 * narrow < wide < 0.4 * narrow
+    for bad in (0.0, 180.0, [30.0, 40.0], "wide"):
+        with pytest.raises((ValueError, TypeError), match="view_angle"):
+            view.view_angle = bad
+
+
+def test_text_max_font_size_keeps_one_size_whatever_the_length():
+    """VTK fits a corner text to the view: a short text comes out large. With a cap both draw at one size."""
+
+    def glyph_height(text, **kw):
+        v = View(Text(text, **kw), size=(400, 200), interactive=False)
+        try:
+            rows = np.flatnonzero((v.frame().max(axis=2) < 128).any(axis=1))
+        finally:
+            v.close()
+        return int(rows.max() - rows.min() + 1)
+
+    short, long = "Hip", "Hip " + "x" * 40
+    assert glyph_height(short) > 1.5 * glyph_height(long)  # uncapped: the size follows the length
+    a, b = glyph_height(short, max_font_size=14), glyph_height(long, max_font_size=14)
+    assert abs(a - b) <= 2 and a < glyph_height(short)
+    for bad in (0, 3.5, True, 1000):
+        with pytest.raises(ValueError, match="max_font_size"):
+            Text("x", max_font_size=bad)
+
+
+def test_play_row_wraps_so_a_narrow_column_does_not_squeeze_the_slider(view):
+    """Beside a view the controls column is narrow; Play buttons + slider in a non-wrapping row left the slider a
+    track of zero width in JupyterLab. The row wraps instead (the slider goes under its Play buttons)."""
+    ts = time_slider("t", frames=11)
+    c = bind(view, lambda t, x: None, t=ts, x=widgets.FloatSlider())
+    rows = [ch for ch in c.widget.children if isinstance(ch, widgets.HBox)]
+    assert len(rows) == 1 and rows[0].children == (ts.play, ts)
+    assert rows[0].layout.flex_flow == "row wrap"

@@ -37,6 +37,7 @@ __all__ = [
     "gimbal_frames",
     "gimbal_axes",
     "arc_points",
+    "default_font_file",
 ]
 
 BONE_COLOR = "#4f7fb8"
@@ -564,7 +565,9 @@ class Mesh(Piece):
     ``points`` ``(n, 3)``, ``faces`` ``(m, 3)`` vertex indices (or ``(m, 4)`` quads), ``scalars`` ``(n,)``.
     ``clim`` fixes the colour range (default: the first scalars' range, kept fixed so colours do not jump
     while a slider moves); ``scalar_bar`` True or a title shows a colour bar. ``update(points=..., scalars=...)``
-    writes into the existing arrays (the vertex count is fixed).
+    writes into the existing arrays (the vertex count is fixed); ``update(points, faces=...)`` replaces the whole
+    mesh, with any number of vertices and faces (a marching-cubes surface that changes with a slider), still in
+    the same dataset and actor.
     """
 
     def __init__(self, points: Any, faces: Any, *, scalars: Any = None, cmap: str = "viridis",
@@ -572,14 +575,7 @@ class Mesh(Piece):
                  smooth: bool = False, edges: bool = False, opacity: float = 1.0) -> None:
         super().__init__()
         P = _points(points, "points")
-        F = np.asarray(faces)
-        if F.ndim != 2 or F.shape[1] not in (3, 4) or F.dtype.kind not in "iu":
-            raise ValueError(
-                f"faces must be an integer array of shape (m, 3) (triangles) or (m, 4) (quads), got "
-                f"shape {shape_str(F.shape)} dtype {F.dtype}"
-            )
-        if F.size and (F.min() < 0 or F.max() >= len(P)):
-            raise ValueError(f"faces must index the {len(P)} points (0 … {len(P) - 1}), found index {F.min() if F.min() < 0 else F.max()}")
+        F = self._faces(faces, len(P))
         self.mesh = pv.PolyData.from_regular_faces(P.copy(), F)
         self.n_points = len(P)
         self._kwargs: dict[str, Any] = dict(smooth_shading=bool(smooth), show_edges=bool(edges), opacity=float(opacity))
@@ -606,10 +602,25 @@ class Mesh(Piece):
         tri = polydata.triangulate()
         return cls(np.asarray(tri.points), tri.regular_faces, **kwargs)
 
-    def _scalars(self, scalars: Any) -> np.ndarray:
+    @staticmethod
+    def _faces(faces: Any, n_points: int) -> np.ndarray:
+        F = np.asarray(faces)
+        if F.size == 0 and F.ndim <= 2:
+            return np.zeros((0, 3), dtype=np.int64)  # an empty surface (e.g. no crossing of the level)
+        if F.ndim != 2 or F.shape[1] not in (3, 4) or F.dtype.kind not in "iu":
+            raise ValueError(
+                f"faces must be an integer array of shape (m, 3) (triangles) or (m, 4) (quads), got "
+                f"shape {shape_str(F.shape)} dtype {F.dtype}"
+            )
+        if F.min() < 0 or F.max() >= n_points:
+            raise ValueError(f"faces must index the {n_points} points (0 … {n_points - 1}), found index {F.min() if F.min() < 0 else F.max()}")
+        return F
+
+    def _scalars(self, scalars: Any, n_points: int | None = None) -> np.ndarray:
+        n = self.n_points if n_points is None else n_points
         s = as_float_array(scalars, "scalars")
-        if s.shape != (self.n_points,):
-            raise ValueError(f"scalars must have shape ({self.n_points},), one per vertex, got shape {shape_str(s.shape)}")
+        if s.shape != (n,):
+            raise ValueError(f"scalars must have shape ({n},), one per vertex, got shape {shape_str(s.shape)}")
         return s
 
     def _build(self, plotter):
@@ -619,14 +630,38 @@ class Mesh(Piece):
     def points(self) -> np.ndarray:
         return np.asarray(self.mesh.points)
 
-    def update(self, points: Any = None, scalars: Any = None) -> None:
-        """New vertex positions ``(n, 3)`` and/or new per-vertex scalars ``(n,)``, written in place."""
+    def update(self, points: Any = None, scalars: Any = None, *, faces: Any = None) -> None:
+        """New vertex positions ``(n, 3)`` and/or new per-vertex scalars ``(n,)``, written in place.
+
+        With ``faces`` ``(m, 3)`` (or quads) the mesh becomes ``points`` ``(n', 3)`` and ``faces``, of any size
+        (empty too): the same dataset and actor, new connectivity. ``points`` is then required, and so are
+        ``scalars`` ``(n',)`` if the mesh was made with scalars (the colour range ``clim`` stays).
+        """
+        if faces is not None:
+            self._replace(points, faces, scalars)
+            return
         if points is not None:
             self.mesh.points[:] = _points(points, "points", self.n_points)
         if scalars is not None:
             if not self.has_scalars:
                 raise ValueError("scalars: this Mesh was made without scalars; pass scalars= when making it")
             self.mesh.point_data["value"][:] = self._scalars(scalars)
+        self._changed()
+
+    def _replace(self, points: Any, faces: Any, scalars: Any) -> None:
+        if points is None:
+            raise ValueError("points: new faces need their points, update(points, faces=faces)")
+        P = np.zeros((0, 3)) if np.size(points) == 0 else _points(points, "points")
+        F = self._faces(faces, len(P))
+        if self.has_scalars and scalars is None:
+            raise ValueError("scalars: this Mesh has scalars, so new faces need scalars for the new points too")
+        if scalars is not None and not self.has_scalars:
+            raise ValueError("scalars: this Mesh was made without scalars; pass scalars= when making it")
+        new = pv.PolyData.from_regular_faces(P.copy(), F)
+        if self.has_scalars:
+            new.point_data["value"] = self._scalars(scalars, len(P))
+        self.mesh.shallow_copy(new)  # same object: the actor (and a smooth-shading normals filter) keeps it
+        self.n_points = len(P)
         self._changed()
 
     def __repr__(self) -> str:
@@ -809,24 +844,63 @@ _TEXT_POSITIONS = ("lower_left", "lower_right", "upper_left", "upper_right", "lo
                    "right_edge", "left_edge")
 
 
+def default_font_file() -> str | None:
+    """A TrueType font with Greek letters and arrows for :class:`Text`: matplotlib's DejaVu Sans, or None.
+
+    VTK's built-in fonts (Arial, Courier, Times) cover Latin-1 only, so ``θ`` or ``φ`` would silently vanish
+    from an overlay. matplotlib (a dependency of coursekit) ships DejaVu Sans on every platform.
+    """
+    import os
+
+    try:
+        import matplotlib
+    except ImportError:  # pragma: no cover - matplotlib is a dependency
+        return None
+    path = os.path.join(matplotlib.get_data_path(), "fonts", "ttf", "DejaVuSans.ttf")
+    return path if os.path.isfile(path) else None
+
+
 class Text(Piece):
-    """A text overlay in a corner or along an edge of the view; ``update(text)`` changes it."""
+    """A text overlay in a corner or along an edge of the view; ``update(text)`` changes it.
+
+    ``font_file``: a TrueType font file; the default (``"default"``) is :func:`default_font_file`, which has
+    Greek letters (``θ1 = 30°``); ``None`` uses VTK's built-in Arial (Latin-1 only).
+
+    ``max_font_size``: a cap in pixels. VTK fits a corner or edge text to the view, so without a cap a short
+    text is drawn large and a text that grows while a slider moves shrinks; with a cap (e.g. 16) a text that fits
+    keeps one size.
+    """
 
     def __init__(self, text: str = "", *, position: str = "upper_left", font_size: int = 12,
-                 color: Any = "black") -> None:
+                 color: Any = "black", font_file: str | None = "default", max_font_size: int | None = None) -> None:
         super().__init__()
+        if max_font_size is not None and (isinstance(max_font_size, bool) or not isinstance(max_font_size, (int, np.integer))
+                                          or not 4 <= max_font_size <= 200):
+            raise ValueError(f"max_font_size must be None or an integer number of pixels in 4 … 200, got {max_font_size!r}")
+        self.max_font_size = None if max_font_size is None else int(max_font_size)
         if position not in _TEXT_POSITIONS:
             raise ValueError(f"position must be one of {', '.join(_TEXT_POSITIONS)}; got {position!r}")
         if not isinstance(text, str):
             raise TypeError(f"text must be a str, got {type(text).__name__}")
+        if font_file == "default":
+            font_file = default_font_file()
+        elif font_file is not None:
+            import os
+
+            if not isinstance(font_file, (str, os.PathLike)) or not os.path.isfile(font_file):
+                raise ValueError(f"font_file must be the path of a TrueType font file (or None), got {font_file!r}")
+            font_file = os.fspath(font_file)
         self.text = text
         self.position = position
+        self.font_file = font_file
         self._font_size = int(font_size)
         self._color = _rgb(color, "color")
 
     def _build(self, plotter):
         actor = plotter.add_text(self.text, position=self.position, font_size=self._font_size,
-                                 color=self._color, render=False)
+                                 color=self._color, render=False, font_file=self.font_file)
+        if self.max_font_size is not None and hasattr(actor, "SetMaximumFontSize"):  # a vtkCornerAnnotation
+            actor.SetMaximumFontSize(self.max_font_size)
         return [actor]
 
     def update(self, text: str) -> None:

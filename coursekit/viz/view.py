@@ -214,6 +214,19 @@ class View(Renderable):
         self._camera_set = True
         self.invalidate()
 
+    @property
+    def view_angle(self) -> float:
+        """The camera's vertical field of view in degrees (``gluPerspective``'s ``fovy``; VTK's default is 30)."""
+        return float(self._renderer.GetActiveCamera().GetViewAngle())
+
+    @view_angle.setter
+    def view_angle(self, degrees: float) -> None:
+        a = as_float_array(degrees, "view_angle")
+        if a.ndim != 0 or not 0.0 < float(a) < 180.0:
+            raise ValueError(f"view_angle must be one angle in degrees between 0 and 180 (exclusive), got {degrees!r}")
+        self._renderer.GetActiveCamera().SetViewAngle(float(a))
+        self.invalidate()
+
     def reset_camera(self, direction: Any = None, up: Any = None, bounds: Sequence[float] | None = None,
                      zoom: float = 1.2) -> None:
         """Frame the visible pieces (or ``bounds`` = (xmin, xmax, ymin, ymax, zmin, zmax)).

@@ -178,7 +178,10 @@ class Controls:
         rows = []
         for w in self.sliders.values():
             play = getattr(w, "play", None)
-            rows.append(widgets.HBox([play, w]) if isinstance(play, widgets.Play) else w)
+            # wrap: in a narrow column (controls beside a view) the slider goes under its Play buttons instead
+            # of being squeezed to a track of zero width
+            rows.append(widgets.HBox([play, w], layout=widgets.Layout(flex_flow="row wrap"))
+                        if isinstance(play, widgets.Play) else w)
         self.widget = widgets.VBox(rows + [self.error])
         self.widget.add_class("coursekit-controls")
         view_widgets = [v.widget for v in self.views]
