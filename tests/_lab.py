@@ -694,6 +694,20 @@ class LabPage:
             m.move(x + distance, y, steps=8)
         m.up()
 
+    def drag_view(self, index: int, dx: float, dy: float) -> None:
+        """Press the mouse in the middle of view ``index`` and drag by ``(dx, dy)`` px, as a student rotates it."""
+        view = self.views().nth(index)
+        view.scroll_into_view_if_needed(timeout=self.timeout_ms)
+        box = view.bounding_box()
+        if box is None:
+            raise AssertionError(f"view {index} has no bounding box (not displayed)")
+        x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+        m = self.page.mouse
+        m.move(x, y)
+        m.down()
+        m.move(x + dx, y + dy, steps=10)
+        m.up()
+
     def slider_readout(self, handle) -> str:
         return handle.evaluate(
             """(h) => { const s = h.closest('.widget-slider');
@@ -832,6 +846,22 @@ def exercise_notebook(page, server: LabServer, path: str, expect_view: bool, art
             v["change"] = how
             assert changed, f"{path}: view {i} did not change visibly after the slider moved: {how}"
             dragged += 1
+            if i == 0:  # the mouse: a drag on the picture rotates the camera (or, where a notebook says so, the object)
+                src0 = after["src"]
+                lp.drag_view(i, 60, 30)
+                try:
+                    lp.wait_src_change(i, src0, frame_timeout_s)
+                except Exception as exc:
+                    raise AssertionError(f"{path}: view {i} showed no new frame within {frame_timeout_s:.0f} s "
+                                         f"after a mouse drag on it ({exc})") from exc
+                lp.wait_src_settled(i, timeout_s=frame_timeout_s)
+                rotated = lp.read_view(i)
+                _save_frame(artifacts, f"view{i}-mouse", rotated, view)
+                problems = frame_problems(rotated["rgb"]) + frame_change_problems(after["rgb"], rotated["rgb"])
+                assert not problems, f"{path}: view {i}'s frame after a mouse drag is implausible: {problems}"
+                changed, how = frames_differ(after["rgb"], rotated["rgb"])
+                v["mouse_change"] = how
+                assert changed, f"{path}: view {i} did not change after a mouse drag on it: {how}"
         if expect_view:
             assert dragged >= 1, f"{path}: no slider next to any 3D view, so no view could be exercised"
         report["n_dragged"] = dragged
