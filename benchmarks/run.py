@@ -149,10 +149,11 @@ def bench_ik(n_targets: int, repeats: int) -> list[Result]:
     start = np.zeros((arm.n_bones, 3))
     start[:, 1] = 0.3
 
-    def track_coursekit():
+    def track_coursekit(method=None):
         a, errors = start, []
         for x_t in targets:
-            res = solve_ik(arm, [end], x_t[None], a)
+            res = solve_ik(arm, [end], x_t[None], a) if method is None else solve_ik(arm, [end], x_t[None], a,
+                                                                                        method=method)
             a = res.angles
             errors.append(np.linalg.norm(tip_positions(arm, a, [end])[0] - x_t))
         return np.array(errors)
@@ -175,10 +176,17 @@ def bench_ik(n_targets: int, repeats: int) -> list[Result]:
     ours = median_time(track_coursekit, repeats, warmup=0)
     peer = median_time(track_scipy, repeats, warmup=0)
     worst = float(err_ours.max() / length)
-    return [_row(f"IK tracking {n_targets} arc targets (4-joint arm, warm-started)", ours,
+    rows = [_row(f"IK tracking {n_targets} arc targets (4-joint arm, warm-started, default method)", ours,
                  "scipy least_squares (trf)", peer, "every target within 1e-4 of arm length",
                  worst <= 1e-4, worst_error_over_length=worst,
                  peer_worst_error_over_length=float(err_peer.max() / length))]
+    for method in ("gauss_newton", "gradient_descent"):
+        errs = track_coursekit(method)
+        t = median_time(lambda: track_coursekit(method), 1 if method == "gradient_descent" else repeats, warmup=0)
+        w = float(errs.max() / length)
+        rows.append(_row(f"IK tracking {n_targets} arc targets, method={method}", t, "scipy least_squares (trf)",
+                         peer, "every target within 1e-4 of arm length", w <= 1e-4, worst_error_over_length=w))
+    return rows
 
 
 # ---------------------------------------------------------------------------------------- import
