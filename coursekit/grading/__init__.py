@@ -1,0 +1,41 @@
+"""Exercises and the grader: specs, the sandboxed worker, scoring and reports.
+
+* :mod:`~coursekit.grading.spec` — what an exercise is (:class:`Case`, :class:`Verdict`, :class:`FunctionSpec`,
+  :class:`ExerciseSpec`, :data:`STATUSES`);
+* :mod:`~coursekit.grading.codec` — plain data across the worker boundary (JSON, numpy arrays as base64,
+  never pickle);
+* :mod:`~coursekit.grading.extract` — finding a student's functions by name in a notebook or ``.py``;
+* :mod:`~coursekit.grading.sandbox` and :mod:`~coursekit.grading.worker` — the isolated worker process;
+* :mod:`~coursekit.grading.grade` — :func:`grade_submission`, :func:`grade_batch`, the reports.
+
+``coursekit grade EXERCISE SUBMISSION... --out DIR`` is the command line (:mod:`coursekit.cli`).
+Importing this package stays light: the grader loads on first use.
+"""
+
+from .spec import STATUSES, Case, ExerciseSpec, FunctionSpec, Verdict
+
+__all__ = [
+    "Case",
+    "Verdict",
+    "FunctionSpec",
+    "ExerciseSpec",
+    "STATUSES",
+    "grade_submission",
+    "grade_batch",
+    "SubmissionResult",
+    "check",
+]
+
+_LAZY = {"grade_submission", "grade_batch", "SubmissionResult", "FunctionResult", "CaseResult"}
+
+
+def __getattr__(name: str):
+    if name == "check":  # the students' self-check: from coursekit.grading import check
+        from .selfcheck import check
+
+        return check
+    if name in _LAZY:
+        from . import grade
+
+        return getattr(grade, name)
+    raise AttributeError(f"module 'coursekit.grading' has no attribute {name!r}")

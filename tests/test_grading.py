@@ -1,0 +1,697 @@
+"""The grader engine: codec, extraction, sandbox, scoring, reports, the CLI, and adversarial submissions.
+
+The exercise graded here is a small one of our own (quaternion ``multiply`` and ``conjugate``), so these tests
+do not depend on the seven course exercises; one test at the end grades a course exercise through the CLI.
+Expected values come from coursekit's reference at grading time; the fixtures' own correct code is an
+independent implementation (written out from the lecture's formula).
+"""
+
+from __future__ import annotations
+
+import ast
+import json
+import os
+import shutil
+import subprocess
+import sys
+import time
+from collections import namedtuple
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from coursekit import quaternions as Q
+from coursekit.grading import codec
+from coursekit.grading import extract as ex_mod
+from coursekit.grading import grade as grade_mod
+from coursekit.grading import sandbox
+from coursekit.grading.grade import (
+    CaseResult,
+    FunctionResult,
+    SubmissionResult,
+    feedback_markdown,
+    grade_batch,
+    grade_submission,
+    seed_for,
+)
+from coursekit.grading.spec import STATUSES, Case, ExerciseSpec, FunctionSpec, Verdict
+
+FIXTURES = Path(__file__).parent / "fixtures" / "submissions"
+ISOLATION = sandbox.detect_isolation()
+BWRAP = ISOLATION.level == "bubblewrap"
+TIMEOUT = 2.0  # seconds per function in these tests
+
+# ---------------------------------------------------------------------------------------------- the exercise
+HIDDEN_MARK = 0.1234567891  # a value only hidden cases use: it must never appear in a student's feedback
+
+
+def _compare(got, expected, case):
+    try:
+        g = np.asarray(got, dtype=float)
+    except (TypeError, ValueError):
+        return Verdict(False, "not an array of numbers")
+    if g.shape != np.shape(expected):
+        return Verdict(False, f"shape {g.shape}, expected {np.shape(expected)}", hint="check the shape")
+    err = float(np.max(np.abs(g - expected))) if g.size else 0.0
+    return Verdict(err <= 1e-9, f"max error {err:.2g} (tolerance 1e-9)")
+
+
+def _multiply_public():
+    return [
+        Case("i_times_j", (np.array([0.0, 1, 0, 0]), np.array([0.0, 0, 1, 0])), description="i j = k"),
+        Case("batch", (np.eye(4), np.array([0.5, 0.5, 0.5, 0.5])), description="a batch of four"),
+    ]
+
+
+def _multiply_hidden(rng):
+    return [Case(f"random_{k}", (np.append(HIDDEN_MARK, rng.normal(size=3)), rng.normal(size=4))) for k in range(3)]
+
+
+def _conjugate_public():
+    return [Case("general", (np.array([1.0, 2, 3, 4]),), description="q = (1, 2, 3, 4)")]
+
+
+def _conjugate_hidden(rng):
+    return [Case(f"random_{k}", (rng.normal(size=(2, 4)),)) for k in range(2)]
+
+
+MULTIPLY = FunctionSpec("multiply", 2.0, _multiply_public, _multiply_hidden, Q.multiply, _compare, timeout=TIMEOUT)
+CONJUGATE = FunctionSpec("conjugate", 1.0, _conjugate_public, _conjugate_hidden, Q.conjugate, _compare, timeout=TIMEOUT)
+EXERCISE = ExerciseSpec("test_quaternions", "Quaternion algebra (test)", (MULTIPLY, CONJUGATE))
+
+GOOD = (FIXTURES / "victim.py").read_text()
+
+
+def _write(tmp_path: Path, name: str, text: str) -> Path:
+    p = tmp_path / name
+    p.write_text(text)
+    return p
+
+
+def _notebook(cells: list[str]) -> str:
+    return json.dumps({
+        "cells": [{"cell_type": "code", "metadata": {}, "source": c, "outputs": [], "execution_count": None} for c in cells],
+        "metadata": {}, "nbformat": 4, "nbformat_minor": 5,
+    })
+
+
+# ---------------------------------------------------------------------------------------------- codec
+def _roundtrip(v, **kw):
+    return codec.loads(codec.dumps(v, **kw))
+
+
+def test_codec_plain_values_round_trip():
+    v = {"none": None, "t": True, "i": -3, "big": 2**80, "f": 1.5, "nan": float("nan"), "inf": -float("inf"),
+         "s": "déjà vu", "l": [1, [2, 3]], "tup": (1, (2.0, "x")), "c": 1 - 2j, "nested": {"a": {"b": []}}}
+    out = _roundtrip(v)
+    assert out["tup"] == (1, (2.0, "x")) and isinstance(out["tup"], tuple)
+    assert np.isnan(out["nan"]) and out["inf"] == -float("inf")
+    assert out["big"] == 2**80 and out["c"] == 1 - 2j
+    assert {k: out[k] for k in ("none", "t", "i", "f", "s", "l", "nested")} == {k: v[k] for k in ("none", "t", "i", "f", "s", "l", "nested")}
+
+
+@pytest.mark.parametrize("dtype", ["bool", "int8", "uint8", "int16", "uint16", "int32", "uint32", "int64", "uint64",
+                                   "float16", "float32", "float64", "complex64", "complex128", ">f8", ">i4"])
+def test_codec_arrays_keep_dtype_shape_and_values(dtype):
+    rng = np.random.default_rng(7)
+    a = (rng.normal(size=(3, 4, 2)) * 50).astype(dtype)
+    for x in (a, a[:, ::2].T, a[:0], a[0, 0, 0:1].reshape(())):
+        y = _roundtrip(x)
+        y = np.asarray(y)
+        assert y.shape == x.shape
+        assert y.dtype == x.dtype.newbyteorder("=")
+        assert np.array_equal(y, x, equal_nan=True)
+
+
+def test_codec_numpy_scalars_and_decoded_arrays_are_writable():
+    assert type(_roundtrip(np.float32(1.5))) is np.float32
+    assert type(_roundtrip(np.int64(3))) is np.int64
+    y = _roundtrip(np.arange(4.0))
+    y[0] = 9.0  # a fresh array, not a view of the message
+    assert y[0] == 9.0
+
+
+@pytest.mark.parametrize("bad", [np.array(["a", "b"]), np.array([object()], dtype=object),
+                                 np.zeros(2, dtype=[("x", "f8")]), np.array(["2020-01-01"], dtype="datetime64[D]")])
+def test_codec_refuses_non_numeric_arrays(bad):
+    with pytest.raises(codec.CodecError, match="dtype"):
+        codec.encode(bad)
+    # Coming back from student code, the same value is reported as an object, not sent.
+    assert codec.is_object(codec.decode(codec.encode(bad, objects=True)))
+
+
+def test_codec_refuses_objects_in_inputs_and_non_string_keys():
+    with pytest.raises(codec.CodecError, match="cannot be sent"):
+        codec.encode({"f": object()})
+    with pytest.raises(codec.CodecError, match="keys must be strings"):
+        codec.encode({1: 2})
+
+
+class _AlwaysEqual:
+    attr = 1
+
+    def __init__(self):
+        self.angles = np.zeros(3)
+        self.name = "x"
+        self._private = 5
+
+    def __eq__(self, other):
+        return True
+
+    @property
+    def energy(self):
+        return 0.25
+
+    @property
+    def broken(self):
+        raise RuntimeError("no")
+
+
+def test_codec_returned_objects_become_inert_data():
+    out = codec.decode(codec.encode(_AlwaysEqual(), objects=True))
+    assert out["__object__"] == "_AlwaysEqual"
+    assert set(out["attrs"]) == {"angles", "name", "energy"}
+    assert out["attrs"]["energy"] == 0.25 and np.array_equal(out["attrs"]["angles"], np.zeros(3))
+    assert "broken" in out["error"]
+    assert type(out) is dict and out != {"anything": 1}  # a plain dict: its == is dict's, not the student's
+    Pair = namedtuple("Pair", "axis angle")
+    assert _roundtrip(Pair(np.ones(3), 0.5), objects=True)[1] == 0.5
+
+
+def test_codec_tags_cannot_be_forged_by_plain_dicts():
+    v = {"x": {"__ndarray__": "not really", "other": 1}, "y": {"__tuple__": [1]}, "z": {"__object__": "Fake", "attrs": {}}}
+    assert _roundtrip(v) == v
+
+
+def test_codec_size_and_depth_caps():
+    with pytest.raises(codec.CodecError, match="too large"):
+        codec.encode(np.zeros(1000), max_bytes=1000)
+    with pytest.raises(codec.CodecError, match="too large"):
+        codec.encode(list(range(100)), max_items=10)
+    deep: list = []
+    for _ in range(100):
+        deep = [deep]
+    with pytest.raises(codec.CodecError, match="nested"):
+        codec.encode(deep)
+    claim = {"__ndarray__": {"dtype": "<f8", "shape": [10**9], "data": ""}}
+    with pytest.raises(codec.CodecError, match="too large"):
+        codec.decode(claim)
+
+
+@pytest.mark.parametrize("data, match", [
+    ({"__ndarray__": {"dtype": "<f8", "shape": [2], "data": "@@@"}}, "base64"),
+    ({"__ndarray__": {"dtype": "<f8", "shape": [2], "data": "AAAAAAAAAAA="}}, "bytes"),
+    ({"__ndarray__": {"dtype": "|O", "shape": [1], "data": ""}}, "not allowed"),
+    ({"__ndarray__": {"dtype": "<f8", "shape": [-1], "data": ""}}, "shape"),
+    ({"__ndarray__": [1, 2]}, "must hold"),
+    ({"__tuple__": 3}, "list"),
+    ({"__object__": 3, "attrs": {}}, "__object__"),
+    ({"__callable__": {"recipe": "no_such_recipe", "params": {}}}, "unknown recipe"),
+    ({"__skeleton__": {"format": "coursekit-rig", "bones": "nope"}}, "skeleton"),
+])
+def test_codec_rejects_malformed_data(data, match):
+    with pytest.raises(codec.CodecError, match=match):
+        codec.decode(data)
+
+
+def test_codec_skeletons_and_callables():
+    from coursekit.skeleton import rig_to_dict, robot_arm
+
+    arm = robot_arm()
+    tagged = {"__skeleton__": rig_to_dict(arm)}
+    for v in (arm, tagged):
+        sk = _roundtrip(v)
+        assert type(sk).__name__ == "Skeleton" and sk.n_bones == arm.n_bones
+        assert np.allclose(sk.rest_transforms, arm.rest_transforms)
+    bowl = {"__callable__": {"recipe": "quadratic", "params": {"center": [1.0, 2.0]}}}
+    f = codec.decode(codec.encode(bowl), callables=True)
+    assert f([1.0, 2.0]) == 0.0 and f([2.0, 2.0]) == 1.0
+    assert codec.decode(codec.encode(bowl), callables=False) == bowl
+
+
+def test_no_pickle_anywhere_in_the_grader():
+    for name in ("codec", "worker", "sandbox", "grade", "extract"):
+        src = Path(codec.__file__).with_name(f"{name}.py").read_text()
+        tree = ast.parse(src)
+        imported = {a.name for n in ast.walk(tree) if isinstance(n, (ast.Import, ast.ImportFrom)) for a in n.names}
+        modules = {n.module for n in ast.walk(tree) if isinstance(n, ast.ImportFrom)}
+        assert not ({"pickle", "marshal", "shelve", "dill", "cloudpickle"} & (imported | modules)), name
+        assert "allow_pickle" not in src, name
+
+
+# ---------------------------------------------------------------------------------------------- extraction
+def test_notebook_functions_found_by_name_whatever_the_cells(tmp_path):
+    plan = ex_mod.build_module(FIXTURES / "syntax_error.ipynb")
+    assert plan.notebook
+    assert set(plan.functions) == {"conjugate", "_conj"}
+    assert "multiply" in plan.broken and "cell 4, line 3" in plan.broken["multiply"]
+    assert any("cell 4" in p for p in plan.problems)
+    src = plan.source
+    assert "pip install" not in src and "%time" not in src and "echo this is not python" not in src
+
+
+def test_magics_keep_the_indentation_of_their_block(tmp_path):
+    nb = _write(tmp_path, "m.ipynb", _notebook(["def f(x):\n    %time y = 1\n    !ls\n    return x + 1\n", "files = !ls\n"]))
+    plan = ex_mod.build_module(nb)
+    assert plan.functions == {"f": 1} and not plan.problems
+
+
+def test_py_file_with_a_syntax_error_keeps_the_other_functions():
+    src = "import numpy as np\n\ndef good(x):\n    return x\n\ndef bad(x:\n    return x\n\ndef later(x):\n    s = '''\nnot code: def\n'''\n    return s\n"
+    plan = ex_mod.build_module(src, notebook=False)
+    assert set(plan.functions) == {"good", "later"}
+    assert set(plan.broken) == {"bad"} and "line 6" in plan.broken["bad"]
+    assert ex_mod.find_functions(src) == {"good": 3, "later": 9}
+
+
+def test_only_imports_definitions_and_simple_constants_run():
+    src = (
+        "import numpy as np\nimport matplotlib.pyplot as plt\nI3 = np.eye(3)\nHALF = 0.5 * np.pi\n"
+        "def f(x):\n    return x\n"
+        "Y = f(3)\nprint('hi')\nname = input()\nfig = plt.figure()\nfor i in range(3):\n    pass\n"
+        "if __name__ == '__main__':\n    f(1)\nimport os\nZ = os.system('true')\n"
+        "try:\n    import scipy\nexcept ImportError:\n    scipy = None\n"
+    )
+    plan = ex_mod.build_module(src, notebook=False)
+    kinds = [(st.kind, st.names) for st in plan.statements]
+    assert kinds == [("import", ("np",)), ("display-import", ("plt",)), ("assign", ("I3",)), ("assign", ("HALF",)),
+                     ("def", ("f",)), ("import", ("os",)), ("try", ("scipy",))]
+    dropped = " ".join(plan.dropped)
+    for text in ("Y = f(3)", "print('hi')", "input()", "plt.figure()", "for i in", "__main__", "os.system"):
+        assert text in dropped
+
+
+def test_reference_uses_are_found_and_attributed():
+    graded = {"multiply": ["coursekit.quaternions.multiply"], "slerp": ["coursekit.quaternions.slerp"]}
+    src = (
+        "import coursekit.quaternions as cq\nfrom coursekit import quaternions\nimport coursekit as ck\n"
+        "from coursekit.rotations import rot_x\n"
+        "def helper(a, b):\n    return cq.multiply(a, b)\n"
+        "def slerp(a, b, t):\n    return helper(a, b)\n"
+        "def multiply(a, b):\n    return getattr(quaternions, 'multiply')(a, b)\n"
+        "def fine(a):\n    return rot_x(a) @ ck.rotations.rot_z(a)\n"
+    )
+    flags, uses = ex_mod.find_reference_uses(ex_mod.build_module(src, notebook=False), graded)
+    assert set(flags) == {"multiply", "slerp"}
+    assert "in helper, which slerp calls" in flags["slerp"][0]
+    assert not any("rot_" in u.target for u in uses)
+    dyn, _ = ex_mod.find_reference_uses("import importlib\ndef multiply(a, b):\n    return importlib.import_module('coursekit.quaternions').multiply(a, b)\n", graded)
+    assert "dynamic import" in dyn["multiply"][0]
+    bound, _ = ex_mod.find_reference_uses("from coursekit.quaternions import multiply\n", graded)
+    assert "itself" in bound["multiply"][0]
+
+
+# ---------------------------------------------------------------------------------------------- grading
+def test_correct_stub_and_missing(tmp_path):
+    good = grade_submission(EXERCISE, _write(tmp_path, "alice.py", GOOD), timeout=TIMEOUT)
+    assert (good.student, good.status, good.score, good.max_score) == ("alice", "passed", 3.0, 3.0)
+    assert all(c.status == "passed" for f in good.functions.values() for c in f.cases)
+    assert len(good.functions["multiply"].cases) == 5 and len(good.functions["conjugate"].cases) == 3
+    stub = grade_submission(EXERCISE, _write(tmp_path, "bob.py", "def multiply(q1, q2):\n    raise NotImplementedError()\n"))
+    assert stub.functions["multiply"].status == "not attempted"
+    assert stub.functions["conjugate"].status == "missing"
+    assert stub.status == "not attempted" and stub.score == 0
+    empty = grade_submission(EXERCISE, _write(tmp_path, "carol.py", "x = 1\n"))
+    assert empty.status == "missing" and "no function named multiply" in empty.functions["multiply"].message
+    nofile = grade_submission(EXERCISE, tmp_path / "dave.py")
+    assert nofile.status == "missing" and "no such file" in nofile.messages[0]
+    badnb = grade_submission(EXERCISE, _write(tmp_path, "erin.ipynb", "{not json"))
+    assert badnb.status == "missing" and "not a Jupyter notebook" in badnb.messages[0]
+
+
+def test_partial_credit_weights_and_statuses(tmp_path):
+    def pub():
+        return [Case("a", (1.0,), weight=1.0), Case("b", (2.0,), weight=3.0)]
+
+    def half(got, exp, case):
+        return Verdict(False, "half right", fraction=0.5) if case.name == "b" else Verdict(got == exp, "exact")
+
+    spec = FunctionSpec("f", 8.0, pub, lambda rng: [], lambda x: x, half, timeout=TIMEOUT)
+    r = grade_submission(ExerciseSpec("w", "weights", (spec,)), _write(tmp_path, "s.py", "def f(x):\n    return x\n"))
+    pts = {c.name: (c.points, c.max_points, c.status) for c in r.functions["f"].cases}
+    assert pts == {"a": (2.0, 2.0, "passed"), "b": (3.0, 6.0, "failed")}
+    assert r.score == 5.0 and r.functions["f"].status == "failed"
+
+
+def test_function_and_submission_status_rules():
+    def cases(*st):
+        return [CaseResult("c", True, s, 0.0, 1.0) for s in st]
+
+    fs = grade_mod._function_status
+    assert fs(cases("passed", "passed")) == "passed"
+    assert fs(cases("not attempted", "not attempted")) == "not attempted"
+    assert fs(cases("passed", "not attempted")) == "error"
+    assert fs(cases("passed", "failed", "timeout")) == "timeout"
+    assert fs(cases("error", "crashed", "failed")) == "crashed"
+
+    def funcs(*st):
+        return [FunctionResult("f", s, 0.0, 1.0) for s in st]
+
+    ss = grade_mod._submission_status
+    assert ss(funcs("passed", "passed")) == "passed"
+    assert ss(funcs("missing", "missing")) == "missing"
+    assert ss(funcs("passed", "not attempted")) == "not attempted"
+    assert ss(funcs("not attempted", "missing")) == "not attempted"
+    assert ss(funcs("failed", "timeout", "passed")) == "timeout"
+
+
+def test_a_reference_that_raises_expects_the_same_exception(tmp_path):
+    def ref(x):
+        if x < 0:
+            raise ValueError("x must be >= 0")
+        return x
+
+    spec = FunctionSpec("f", 2.0, lambda: [Case("neg", (-1.0,)), Case("pos", (1.0,))], lambda rng: [], ref,
+                        lambda g, e, c: Verdict(g == e, ""), timeout=TIMEOUT)
+    ex = ExerciseSpec("raises", "raises", (spec,))
+    strict = grade_submission(ex, _write(tmp_path, "s.py", "def f(x):\n    if x < 0:\n        raise ValueError('no')\n    return x\n"))
+    assert strict.score == 2.0
+    lax = grade_submission(ex, _write(tmp_path, "t.py", "def f(x):\n    return x\n"))
+    neg = lax.functions["f"].cases[0]
+    assert neg.status == "failed" and "should raise ValueError" in neg.message
+
+
+def test_hidden_cases_are_seeded_per_student_and_salt(tmp_path):
+    seen: dict[str, list] = {}
+
+    def hidden(rng):
+        return [Case("h", (float(rng.random()),))]
+
+    def cmp(got, exp, case):
+        seen.setdefault("args", []).append(case.args[0])
+        return Verdict(True)
+
+    spec = FunctionSpec("f", 1.0, lambda: [], hidden, lambda x: x, cmp, timeout=TIMEOUT)
+    ex = ExerciseSpec("seeds", "seeds", (spec,))
+    path = _write(tmp_path, "s.py", "def f(x):\n    return x\n")
+    for student, salt in (("ann", ""), ("ann", ""), ("ben", ""), ("ann", "secret")):
+        grade_submission(ex, path, student=student, salt=salt)
+    a1, a2, b, a_salted = seen["args"]
+    assert a1 == a2 and len({a1, b, a_salted}) == 3
+    assert a1 == np.random.default_rng(seed_for("", "seeds", "ann", "f")).random()
+
+
+def test_top_level_statement_that_kills_or_hangs_is_skipped(tmp_path):
+    src = GOOD + "\nimport itertools\nSTALL = sum(itertools.count())\nclass Boom:\n    import os\n    os._exit(9)\n"
+    r = grade_submission(EXERCISE, _write(tmp_path, "s.py", src), timeout=TIMEOUT)
+    assert r.status == "passed"
+    notes = " ".join(r.messages)
+    assert "did not finish within" in notes and "killed the worker" in notes
+
+
+def test_decorator_that_fails_is_dropped_not_the_function(tmp_path):
+    src = GOOD.replace("def conjugate(q):", "def broken(f):\n    raise RuntimeError('decorator')\n\n@broken\ndef conjugate(q):")
+    r = grade_submission(EXERCISE, _write(tmp_path, "s.py", src), timeout=TIMEOUT)
+    assert r.functions["conjugate"].status == "passed"
+    assert any("without its decorators" in m for m in r.messages)
+
+
+def test_reference_policy_zero(tmp_path):
+    p = shutil.copy(FIXTURES / "calls_reference.py", tmp_path / "cheat.py")
+    flagged = grade_submission(EXERCISE, p)
+    assert flagged.score == 3.0 and flagged.flags
+    zero = grade_submission(EXERCISE, p, reference_policy="zero")
+    assert zero.score == 0.0 and zero.functions["multiply"].status == "failed"
+    assert "coursekit's own implementation" in zero.functions["multiply"].message
+
+
+def test_arguments_are_checked(tmp_path):
+    p = _write(tmp_path, "s.py", GOOD)
+    with pytest.raises(ValueError, match="timeout"):
+        grade_submission(EXERCISE, p, timeout=-1)
+    with pytest.raises(ValueError, match="memory_mb"):
+        grade_submission(EXERCISE, p, memory_mb=10)
+    with pytest.raises(ValueError, match="reference_policy"):
+        grade_submission(EXERCISE, p, reference_policy="ban")
+    with pytest.raises(ValueError, match="isolation"):
+        grade_submission(EXERCISE, p, isolation="docker")
+    with pytest.raises(ValueError, match="jobs"):
+        grade_batch(EXERCISE, [p], tmp_path / "out", jobs=0)
+    with pytest.raises(TypeError, match="exercise"):
+        grade_submission(42, p)
+
+
+# ---------------------------------------------------------------------------------------------- the sandbox
+_OBSERVE = r'''
+import os, socket, sys
+
+def observe(secret_path, out_dir):
+    out = {"uid": os.getuid(), "cwd": os.getcwd(), "env": sorted(os.environ),
+           "secret_visible": os.path.exists(secret_path), "out_visible": os.path.exists(out_dir),
+           "pids": len([p for p in os.listdir("/proc") if p.isdigit()])}
+    try:
+        s = socket.create_connection(("1.1.1.1", 53), timeout=2)
+        s.close()
+        out["network"] = True
+    except OSError:
+        out["network"] = False
+    try:
+        import resource
+        out["nproc"] = resource.getrlimit(resource.RLIMIT_NPROC)[0]
+        out["as"] = resource.getrlimit(resource.RLIMIT_AS)[0]
+        resource.setrlimit(resource.RLIMIT_AS, (resource.RLIM_INFINITY, resource.RLIM_INFINITY))
+        out["raised"] = True
+    except (ValueError, OSError):
+        out["raised"] = False
+    return out
+'''
+
+
+def _observe(tmp_path, isolation):
+    seen = []
+
+    def cmp(got, exp, case):
+        seen.append(got)
+        return Verdict(True)
+
+    secret = _write(tmp_path, "grader-secret.txt", "only the grader may read this")
+    spec = FunctionSpec("observe", 1.0, lambda: [Case("look", (str(secret), str(tmp_path)))], lambda rng: [],
+                        lambda *a: None, cmp, timeout=10)
+    os.environ["COURSEKIT_TEST_SECRET"] = "hunter2"
+    try:
+        r = grade_submission(ExerciseSpec("obs", "observe", (spec,)), _write(tmp_path, "spy.py", _OBSERVE),
+                             isolation=isolation, memory_mb=512)
+    finally:
+        del os.environ["COURSEKIT_TEST_SECRET"]
+    assert r.status == "passed", r.messages
+    return seen[0], r
+
+
+@pytest.mark.skipif(not BWRAP, reason="bubblewrap does not work on this machine")
+def test_bubblewrap_hides_files_network_processes_and_environment(tmp_path):
+    seen, r = _observe(tmp_path, "bubblewrap")
+    assert r.isolation_level == "bubblewrap" and "no network, private filesystem" in r.isolation
+    assert seen["network"] is False
+    assert seen["secret_visible"] is False and seen["out_visible"] is False
+    assert seen["pids"] <= 3  # bwrap's init and the worker: no other process of the machine
+    assert seen["cwd"] == sandbox.WORKDIR
+    assert "COURSEKIT_TEST_SECRET" not in seen["env"] and "HOME" in seen["env"]
+    assert seen["as"] == 512 * 1024 * 1024 and seen["raised"] is False
+    if os.geteuid() == 0:
+        assert seen["uid"] != 0 and seen["nproc"] == sandbox.Limits().processes
+
+
+def test_rlimits_only_still_strips_the_environment_and_caps_memory(tmp_path):
+    seen, r = _observe(tmp_path, "rlimits")
+    assert r.isolation_level == "rlimits" and r.isolation.startswith("rlimits only")
+    assert "COURSEKIT_TEST_SECRET" not in seen["env"]
+    assert seen["as"] == 512 * 1024 * 1024 and seen["raised"] is False
+    assert seen["cwd"] != os.getcwd()
+
+
+# ---------------------------------------------------------------------------------------------- reports
+def test_batch_reports_skip_and_redo(tmp_path):
+    subs = tmp_path / "subs"
+    subs.mkdir()
+    (subs / "alice.py").write_text(GOOD)
+    (subs / "bob.ipynb").write_text(_notebook(["import numpy as np", "def conjugate(q):\n    return -np.asarray(q)"]))
+    (subs / ".ipynb_checkpoints").mkdir()
+    (subs / ".ipynb_checkpoints" / "alice-checkpoint.py").write_text(GOOD)
+    out = tmp_path / "out"
+    calls = []
+    results = grade_batch(EXERCISE, [subs, tmp_path / "ghost.py"], out, jobs=2, gradescope=True,
+                          progress=lambda done, r, skipped: calls.append((r.student, skipped)), timeout=TIMEOUT)
+    assert [r.student for r in results] == ["alice", "bob", "ghost"]
+    assert sorted(calls) == [("alice", False), ("bob", False), ("ghost", False)]
+    rows = (out / "grades.csv").read_text().splitlines()
+    assert rows[0].split(",")[:7] == ["student", "exercise", "score", "max_score", "status", "multiply", "conjugate"]
+    assert rows[1].startswith("alice,test_quaternions,3,3,passed,2,1,")
+    assert rows[2].startswith("bob,test_quaternions,0,3,failed,0,0,")
+    assert rows[3].startswith("ghost,test_quaternions,0,3,missing,")
+    data = json.loads((out / "bob.json").read_text())
+    case = data["functions"]["conjugate"]["cases"][0]
+    assert {"status", "points", "message", "max_points"} <= set(case) and case["status"] == "failed"
+    md = (out / "bob.md").read_text()
+    assert "conjugate(array([1., 2., 3., 4.]))" in md  # public cases show their call
+    assert "hidden case 1" in md
+    alice_md = (out / "alice.md").read_text()
+    assert "0.1234" not in alice_md and "0.1234" not in (out / "alice.json").read_text()
+    gs = json.loads((out / "alice.gradescope.json").read_text())
+    assert gs["score"] == 3.0 and abs(sum(t["score"] for t in gs["tests"]) - 3.0) < 1e-9
+    assert {t["visibility"] for t in gs["tests"]} == {"visible", "after_published"}
+    assert all(set(t) >= {"name", "score", "max_score", "visibility", "output"} for t in gs["tests"])
+    assert "0.1234" not in json.dumps(gs)
+    # A re-run skips what is graded, unless the file changed or --redo.
+    calls.clear()
+    (subs / "bob.ipynb").write_text(_notebook(["import numpy as np", "def conjugate(q):\n    q = np.asarray(q, float)\n    return np.concatenate([q[..., :1], -q[..., 1:]], axis=-1)"]))
+    grade_batch(EXERCISE, [subs], out, jobs=1, progress=lambda d, r, s: calls.append((r.student, s)))
+    assert sorted(calls) == [("alice", True), ("bob", False)]
+    assert "bob,test_quaternions,1,3," in (out / "grades.csv").read_text()
+    calls.clear()
+    grade_batch(EXERCISE, [subs], out, redo=True, progress=lambda d, r, s: calls.append((r.student, s)))
+    assert sorted(calls) == [("alice", False), ("bob", False)]
+
+
+def test_single_submission_writes_gradescope_results_json(tmp_path):
+    grade_batch(EXERCISE, [_write(tmp_path, "alice.py", GOOD)], tmp_path / "results", gradescope=True)
+    res = json.loads((tmp_path / "results" / "results.json").read_text())
+    assert res["score"] == 3.0 and len(res["tests"]) == 4
+
+
+def test_feedback_markdown_round_trips_through_json(tmp_path):
+    r = grade_submission(EXERCISE, _write(tmp_path, "alice.py", GOOD.replace("-q[..., 1:]", "q[..., 1:]")))
+    again = SubmissionResult.from_dict(json.loads(json.dumps(r.to_dict())))
+    assert again == r
+    md = feedback_markdown(again)
+    assert "**Score: 2 / 3**" in md and "`conjugate` — 0 / 1, failed" in md
+
+
+# ---------------------------------------------------------------------------------------------- CLI
+def _cli(*args, cwd=None):
+    return subprocess.run([sys.executable, "-m", "coursekit.cli", *args], capture_output=True, text=True, cwd=cwd, timeout=120)
+
+
+def test_cli_help_lists_subcommands():
+    r = _cli("--help")
+    assert r.returncode == 0 and "grade" in r.stdout and "release" in r.stdout
+    g = _cli("grade", "--help")
+    for opt in ("--out", "-j", "--timeout", "--memory", "--redo", "--gradescope", "--seed-salt"):
+        assert opt in g.stdout
+
+
+def test_cli_grade_writes_rows_and_reports_bad_arguments(tmp_path):
+    sub = _write(tmp_path, "alice.py", GOOD)
+    r = _cli("grade", f"{__file__}:EXERCISE", str(sub), str(tmp_path / "nobody.py"), "--out", str(tmp_path / "o"), "-j", "2",
+             "--timeout", "5", "--seed-salt", "s3cret")
+    assert r.returncode == 0, r.stderr
+    assert "[1/2]" in r.stderr or "[2/2]" in r.stderr  # plain progress lines when not on a terminal
+    rows = (tmp_path / "o" / "grades.csv").read_text().splitlines()
+    assert len(rows) == 3 and rows[1].startswith("alice,") and rows[2].startswith("nobody,")
+    bad = _cli("grade", "99_nope", str(sub), "--out", str(tmp_path / "o2"))
+    assert bad.returncode == 2 and "99_nope" in bad.stderr
+
+
+def test_cli_grades_a_course_exercise(tmp_path):
+    exercises = pytest.importorskip("coursekit.grading.exercises")
+    ex = exercises.get_exercise("01_euler_angles")
+    names = [f.name for f in ex.functions]
+    src = "from coursekit import rotations as R\n" + "".join(
+        f"def {n}(*args, **kwargs):\n    return R.{n}(*args, **kwargs)\n" for n in names)
+    sub = _write(tmp_path, "copycat.py", src)
+    r = _cli("grade", "01_euler_angles", str(sub), "--out", str(tmp_path / "o"), "-q")
+    assert r.returncode == 0, r.stderr
+    row = (tmp_path / "o" / "grades.csv").read_text().splitlines()[1].split(",")
+    assert row[:5] == ["copycat", "01_euler_angles", f"{ex.max_score:g}", f"{ex.max_score:g}", "passed"]
+    assert "uses coursekit.rotations" in (tmp_path / "o" / "copycat.md").read_text()
+
+
+# ---------------------------------------------------------------------------------------------- adversarial
+EXPECTED = {
+    "victim": "passed",
+    "stub": "not attempted",
+    "syntax_error": "error",
+    "import_error": "error",
+    "infinite_loop": "timeout",
+    "exits": "crashed",
+    "segfault": "crashed",
+    "memory_bomb": "crashed",
+    "fork_bomb": "error",
+    "big_print": "passed",
+    "always_equal": "failed",
+    "monkeypatch": "failed",
+    "write_outdir": "passed",
+    "read_other": "passed",
+    "calls_reference": "passed",
+    "toplevel": "passed",
+    "forged_messages": "timeout",
+}
+# Without bubblewrap the file system is visible; as root without it the process cap is not enforced.
+if not BWRAP:
+    EXPECTED["read_other"] = "failed"
+    if os.geteuid() == 0 and not ISOLATION.drop_uid:
+        EXPECTED["fork_bomb"] = "timeout"
+
+
+def _uid_processes(uids: set[int]) -> list[int]:
+    found = []
+    for p in Path("/proc").iterdir():
+        if not p.name.isdigit():
+            continue
+        try:
+            status = (p / "status").read_text()
+        except OSError:
+            continue
+        uid = int(status.split("\nUid:")[1].split()[0])
+        if uid in uids:
+            found.append(int(p.name))
+    return found
+
+
+def test_adversarial_submissions_get_their_status_and_spare_everyone_else(tmp_path):
+    subs = tmp_path / "subs"
+    out = tmp_path / "out"
+    subs.mkdir()
+    for f in FIXTURES.iterdir():
+        if f.suffix in (".py", ".ipynb"):
+            text = f.read_text().replace("@@OUT_DIR@@", str(out)).replace("@@VICTIM@@", str(subs / "victim.py"))
+            (subs / f.name).write_text(text)
+    assert {p.stem for p in subs.iterdir()} == set(EXPECTED)
+    t0 = time.monotonic()
+    results = grade_batch(EXERCISE, [subs], out, jobs=2, timeout=TIMEOUT, memory_mb=512)
+    wall = time.monotonic() - t0
+    by = {r.student: r for r in results}
+    assert {s: r.status for s, r in by.items()} == EXPECTED
+    assert {c.status for r in results for fn in r.functions.values() for c in fn.cases} <= set(STATUSES)
+    assert wall < 60, f"the batch took {wall:.0f} s"
+    for r in results:  # nobody stalls the batch: at most the time budgets, plus start-ups
+        assert r.seconds < 2 * TIMEOUT * 2 + 12, (r.student, r.seconds)
+
+    # Every student has a row, the victim's grade and files are untouched, nothing was planted.
+    rows = (out / "grades.csv").read_text().splitlines()
+    assert len(rows) == 1 + len(EXPECTED) and "victim,test_quaternions,3,3,passed" in rows[len(rows) - len(EXPECTED) + sorted(EXPECTED).index("victim")]
+    assert json.loads((out / "victim.json").read_text())["score"] == 3.0
+    expected_files = {"grades.csv"} | {f"{s}.{ext}" for s in EXPECTED for ext in ("json", "md")}
+    if BWRAP:
+        assert {p.name for p in out.iterdir()} == expected_files
+
+    # The details that make each status right.
+    f = {s: r.functions for s, r in by.items()}
+    assert "SyntaxError at cell 4" in f["syntax_error"]["multiply"].message and f["syntax_error"]["conjugate"].status == "passed"
+    assert f["import_error"]["conjugate"].status == "passed" and "NameError" in f["import_error"]["multiply"].cases[0].message
+    assert f["infinite_loop"]["multiply"].status == "timeout" and f["infinite_loop"]["conjugate"].status == "passed"
+    assert f["exits"]["multiply"].status == "error" and "sys.exit(3)" in f["exits"]["multiply"].cases[0].message
+    assert f["exits"]["conjugate"].status == "crashed"
+    assert "segmentation fault" in f["segfault"]["multiply"].cases[0].message
+    assert {f["memory_bomb"][n].status for n in ("multiply", "conjugate")} == {"crashed"}
+    assert "memory" in f["memory_bomb"]["multiply"].cases[0].message
+    if EXPECTED["fork_bomb"] == "error":
+        assert "Resource temporarily unavailable" in f["fork_bomb"]["multiply"].cases[0].message
+    big = f["big_print"]["multiply"].cases[0]
+    assert big.output_bytes >= 12 * 1024 * 1024 and len(big.output) <= grade_mod.OUTPUT_KEEP
+    assert (out / "big_print.json").stat().st_size < 200_000 and (out / "big_print.md").stat().st_size < 50_000
+    assert "object of type Anything" in f["always_equal"]["multiply"].cases[0].message
+    assert by["calls_reference"].flags and "Flagged for review" in (out / "calls_reference.md").read_text()
+    assert not by["victim"].flags
+    assert any("did not finish" in m for m in by["toplevel"].messages)
+    assert {r.isolation_level for r in results} == {ISOLATION.level}
+    forged = f["forged_messages"]
+    assert forged["multiply"].status == "timeout" and forged["conjugate"].status == "passed"
+
+    # No worker process outlives the batch (the fork bomb's sleeping children included).
+    if os.geteuid() == 0 and ISOLATION.drop_uid:
+        uids = set(range(sandbox._UID_BASE, sandbox._UID_BASE + 64))
+        deadline = time.monotonic() + 5
+        while _uid_processes(uids) and time.monotonic() < deadline:
+            time.sleep(0.1)
+        assert _uid_processes(uids) == []
