@@ -762,8 +762,11 @@ LOG_ERROR_MARKERS = ("Traceback (most recent call last)", "Exception in comm", "
 
 
 def exercise_notebook(page, server: LabServer, path: str, expect_view: bool, artifacts: Path,
-                      drag_px: float = 40.0, frame_timeout_s: float = 30.0) -> dict:
+                      drag_px: float = 40.0, frame_timeout_s: float = 30.0, mouse: bool = True) -> dict:
     """Open ``path``, run all cells, check for errors, check every 3D view before and after dragging a slider.
+
+    With ``mouse``, a drag on the first view must rotate it (coursekit views; the harness's own demos are bare
+    image widgets with no mouse handling, so they pass ``mouse=False``).
 
     Raises AssertionError with the reason on the first failed check.  Screenshots and frames go to
     ``artifacts``; the returned dict (also written as report.json there) has the timings and frame stats.
@@ -846,7 +849,7 @@ def exercise_notebook(page, server: LabServer, path: str, expect_view: bool, art
             v["change"] = how
             assert changed, f"{path}: view {i} did not change visibly after the slider moved: {how}"
             dragged += 1
-            if i == 0:  # the mouse: a drag on the picture rotates the camera (or, where a notebook says so, the object)
+            if mouse and i == 0:  # the mouse: a drag on the picture rotates the camera (or, where a notebook says so, the object)
                 src0 = after["src"]
                 lp.drag_view(i, 60, 30)
                 try:

@@ -322,7 +322,8 @@ def test_lab_setup(lab):
 def test_harness_demo_notebook(page, lab):
     """The stack works end to end on the harness's own notebook, and the slider callback ran off the main
     thread (so the subshell path really was exercised) while the frame was rendered on the main thread."""
-    report = _lab.exercise_notebook(page, lab, DEMO_GOOD, expect_view=True, artifacts=ARTIFACTS / "demo")
+    report = _lab.exercise_notebook(page, lab, DEMO_GOOD, expect_view=True, artifacts=ARTIFACTS / "demo",
+                                    mouse=False)
     assert report["n_dragged"] == 1
     label = page.locator(".coursekit-demo-threads").inner_text()
     cb, rendered = (part.split(":", 1)[1].strip() for part in label.split(";"))
@@ -336,7 +337,8 @@ def test_harness_detects_callback_thread_rendering(page, lab):
     # Black/noise frames, or none at all if the broken context hangs or kills the render: either is caught.
     caught = r"after moving the slider .* is implausible|showed no new frame"
     with pytest.raises(AssertionError, match=caught) as info:
-        _lab.exercise_notebook(page, lab, DEMO_BROKEN, expect_view=True, artifacts=ARTIFACTS / "demo-broken")
+        _lab.exercise_notebook(page, lab, DEMO_BROKEN, expect_view=True, artifacts=ARTIFACTS / "demo-broken",
+                               mouse=False)
     print(info.value)
 
 
@@ -355,5 +357,6 @@ _PREFIX_NOTEBOOK = next((n for n in COURSE_NOTEBOOKS if expects_view(NOTEBOOKS /
 def test_notebook_under_url_prefix(page_prefix, lab_prefix):
     assert lab_prefix.url.endswith(PREFIX)
     _lab.exercise_notebook(page_prefix, lab_prefix, _PREFIX_NOTEBOOK, expect_view=True,
-                           artifacts=ARTIFACTS / (Path(_PREFIX_NOTEBOOK).stem + "-prefix"))
+                           artifacts=ARTIFACTS / (Path(_PREFIX_NOTEBOOK).stem + "-prefix"),
+                           mouse=_PREFIX_NOTEBOOK != DEMO_GOOD)
     assert page_prefix.url.startswith(lab_prefix.url), page_prefix.url
