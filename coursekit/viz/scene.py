@@ -404,7 +404,23 @@ class Bones(Piece):
         return f"Bones(n={self.n})"
 
 
-class Frames(Piece):
+class _Placed(Piece):
+    """A piece made of ``n`` copies of a canonical shape (``self._canonical``, ``(n, k, 3)``), each placed by a 4×4."""
+
+    n: int
+    mesh: Any
+    _canonical: np.ndarray
+
+    def update(self, transforms: Any, *, _render: bool = True) -> None:
+        """Move the copies in place: ``transforms`` ``(n, 4, 4)`` (or ``(4, 4)`` for one)."""
+        T = _transforms(transforms, "transforms", self.n)
+        self.transforms = T
+        self.mesh.points[:] = _apply(T, self._canonical).reshape(-1, 3)
+        if _render:
+            self._changed()
+
+
+class Frames(_Placed):
     """Coordinate frames as axis triads (x red, y green, z blue) of length ``size``, placed by 4×4 transforms.
 
     ``transforms`` ``(4, 4)`` for one frame or ``(n, 4, 4)``; the columns of each transform's 3×3 block are
@@ -427,14 +443,6 @@ class Frames(Piece):
 
     def _build(self, plotter):
         return [self._add_mesh(plotter, self.mesh, scalars="rgb", rgb=True, line_width=self._line_width, lighting=False)]
-
-    def update(self, transforms: Any, *, _render: bool = True) -> None:
-        """Move the frames: ``(n, 4, 4)`` (or ``(4, 4)`` for one)."""
-        T = _transforms(transforms, "transforms", self.n)
-        self.transforms = T
-        self.mesh.points[:] = _apply(T, self._canonical).reshape(-1, 3)
-        if _render:
-            self._changed()
 
     def __repr__(self) -> str:
         return f"Frames(n={self.n})"
@@ -713,7 +721,7 @@ _CUBE_EDGES = np.array([[0, 1], [2, 3], [4, 5], [6, 7], [0, 2], [1, 3], [4, 6], 
 _CUBE_QUADS = np.array([[0, 1, 3, 2], [4, 6, 7, 5], [0, 4, 5, 1], [2, 3, 7, 6], [0, 2, 6, 4], [1, 5, 7, 3]])
 
 
-class Boxes(Piece):
+class Boxes(_Placed):
     """Unit cubes (side 1, centred at the origin, like ``glutWireCube(1.0)``) placed by 4×4 transforms.
 
     The lecture's two-part robot arm draws each part as a cube scaled (``glScalef``) and moved by the matrix
@@ -753,14 +761,6 @@ class Boxes(Piece):
     def corners(self) -> np.ndarray:
         """World corners of each box, ``(n, 8, 3)``."""
         return _apply(self.transforms, self._canonical)
-
-    def update(self, transforms: Any, *, _render: bool = True) -> None:
-        """Move the boxes, ``(n, 4, 4)`` (or ``(4, 4)`` for one)."""
-        T = _transforms(transforms, "transforms", self.n)
-        self.transforms = T
-        self.mesh.points[:] = _apply(T, self._canonical).reshape(-1, 3)
-        if _render:
-            self._changed()
 
     def __repr__(self) -> str:
         return f"Boxes(n={self.n}, style={self.style!r})"
