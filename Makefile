@@ -50,6 +50,7 @@ test: $(VENV)/.installed-test check-system
 
 benchmark: $(VENV)/.installed-test check-system
 	$(BIN)/python benchmarks/run.py
+	$(BIN)/python benchmarks/grading.py
 
 clean:
 	rm -rf $(VENV) .pytest_cache .hypothesis test-artifacts
