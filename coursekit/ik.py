@@ -532,6 +532,34 @@ class _Problem:
         r = self.residual(p)
         return float(r @ r)
 
+    def energies(self, P: np.ndarray) -> np.ndarray:
+        """``E`` at each row of ``P`` ``(m, 3n)``, in one forward-kinematics call."""
+        self.evaluations += P.shape[0]
+        T = forward_kinematics(self.skeleton, P.reshape(P.shape[0], -1, 3))
+        r = (_tips(self.skeleton, T, self.idx) - self.targets).reshape(P.shape[0], -1)
+        return np.einsum("mi,mi->m", r, r)
+
+    def backtrack(self, p: np.ndarray, g: np.ndarray, E: float, sigma: float,
+                  max_halvings: int) -> tuple[float, np.ndarray, float]:
+        """:func:`_backtrack` on this problem, its trials evaluated a block at a time.
+
+        The same rule and the same result as halving one trial at a time (the first ``σ = σ0 / 2ᵏ`` with
+        ``E(proj(p − σ g)) < E(p)``, or ``(0, p, E)``); a block of trials costs about one forward-kinematics
+        call, where one call per trial made the line search most of gradient descent's time.
+        """
+        k = 0
+        while k <= max_halvings:
+            ks = np.arange(k, min(k + 8, max_halvings + 1))
+            sigmas = sigma * 0.5 ** ks
+            P = self.project(p[None, :] - sigmas[:, None] * g[None, :])
+            Es = self.energies(P)
+            ok = np.flatnonzero(np.isfinite(Es) & (Es < E))
+            if ok.size:
+                j = int(ok[0])
+                return float(sigmas[j]), P[j], float(Es[j])
+            k = int(ks[-1]) + 1
+        return 0.0, p, E
+
     def residual_and_jacobian(self, p: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         self.evaluations += 1
         J, x = _analytic_jacobian(self.skeleton, p.reshape(-1, 3), self.idx, self.mask)
@@ -673,7 +701,7 @@ def projected_gradient_descent(
         if g_max == 0.0:
             stop = _STATIONARY
             break
-        sigma, p_new, E_new = _backtrack(prob.energy, prob.project, p, g, E, max_step / g_max, max_halvings)
+        sigma, p_new, E_new = prob.backtrack(p, g, E, max_step / g_max, max_halvings)
         if sigma == 0.0:
             stop = f"no step decreased the energy after {max_halvings} halvings"
             break
