@@ -25,7 +25,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import quaternions as quat
-from ._checks import as_float_array, broadcast_shapes, check_quaternions, check_vectors
+from ._checks import as_float_array, broadcast_shapes, check_quaternions, check_scalar, check_vectors
 
 __all__ = [
     "project_to_sphere",
@@ -36,12 +36,7 @@ __all__ = [
 
 
 def _positive_number(value, name: str) -> float:
-    arr = as_float_array(value, name)
-    if arr.ndim != 0:
-        raise ValueError(f"{name} must be a single number, got shape {arr.shape}")
-    if not arr > 0:
-        raise ValueError(f"{name} must be positive, got {float(arr)}")
-    return float(arr)
+    return check_scalar(value, name, positive=True)
 
 
 def project_to_sphere(x, y, radius: float = 1.0) -> np.ndarray:

@@ -39,7 +39,7 @@ from typing import Any, Callable
 
 import numpy as np
 
-from ._checks import as_float_array, check_vectors, shape_str
+from ._checks import as_float_array, check_scalar, check_vectors, shape_str
 from .skeleton import Skeleton, forward_kinematics
 
 __all__ = [
@@ -143,10 +143,7 @@ def _check_targets(targets: Any, k: int, *, batch: bool = False) -> np.ndarray:
 def _check_positive(x: Any, name: str, *, allow_none: bool = False, allow_zero: bool = False) -> float | None:
     if x is None and allow_none:
         return None
-    v = as_float_array(x, name)
-    if v.ndim != 0:
-        raise ValueError(f"{name} must be a single number, got shape {shape_str(v.shape)}")
-    v = float(v)
+    v = check_scalar(x, name)
     if v < 0 or (v == 0 and not allow_zero):
         raise ValueError(f"{name} must be {'≥ 0' if allow_zero else 'positive'}, got {v}")
     return v

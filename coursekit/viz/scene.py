@@ -17,7 +17,7 @@ from typing import Any, Sequence
 import numpy as np
 import pyvista as pv
 
-from .._checks import as_float_array, check_affine, check_vectors, shape_str
+from .._checks import as_float_array, check_affine, check_scalar, check_vectors, shape_str
 from ..rotations import rot_x, rot_z
 
 __all__ = [
@@ -75,10 +75,7 @@ def _rgb_list(colors: Any, n: int, name: str) -> np.ndarray:
 
 
 def _positive(x: Any, name: str) -> float:
-    v = as_float_array(x, name)
-    if v.ndim != 0 or not v > 0:
-        raise ValueError(f"{name} must be a positive number, got {x!r}")
-    return float(v)
+    return check_scalar(x, name, positive=True)
 
 
 def _transforms(m: Any, name: str, n: int | None) -> np.ndarray:
