@@ -11,6 +11,10 @@ One module per lecture topic, pure numpy, vectorized over leading axes:
 ``ik``            inverse kinematics by (projected) gradient descent and Gauss–Newton
 ``morph``         implicit surfaces and sphere-to-torus morphing
 ``skinning``      linear blend skinning
+``timing``        the animation loop: fixed time step against the busy-wait idle callback; timing curves
+``procedural``    procedural animation: the clock, the bouncing ball with squash and stretch
+``physics``       physical models: springs, integrators, a particle system and a spring–mass cloth
+``mocap``         motion capture: BVH files, conversion to coursekit skeletons, retargeting
 
 The conventions (radians, ``(..., 3)`` points, 4×4 column-vector transforms, ``(w, x, y, z)``
 quaternions) are in ``docs/conventions.md``. Importing coursekit does not import pyvista or
@@ -31,6 +35,10 @@ _MODULES = (
     "ik",
     "morph",
     "skinning",
+    "timing",
+    "procedural",
+    "physics",
+    "mocap",
 )
 
 __all__ = list(_MODULES) + ["__version__"]

@@ -26,6 +26,7 @@ CONDA_ONLY = {"python", "pip"}  # what conda needs beside the project's own depe
 
 MATH_MODULES = [
     "rotations", "quaternions", "arcball", "matrix_stack", "skeleton", "splines", "ik", "morph", "skinning",
+    "timing", "procedural", "physics", "mocap",
 ]
 
 
