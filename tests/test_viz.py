@@ -35,8 +35,10 @@ from coursekit.viz import (
     Boxes,
     Frames,
     Gimbal,
+    Lines,
     Mesh,
     PlotView,
+    Points,
     Sphere,
     Targets,
     Text,
@@ -868,3 +870,68 @@ def test_play_row_wraps_so_a_narrow_column_does_not_squeeze_the_slider(view):
     rows = [ch for ch in c.widget.children if isinstance(ch, widgets.HBox)]
     assert len(rows) == 1 and rows[0].children == (ts.play, ts)
     assert rows[0].layout.flex_flow == "row wrap"
+
+
+# ----------------------------------------------------------------------------------------------------------
+# pieces of issue #5: ellipsoids, point clouds, line segments
+# ----------------------------------------------------------------------------------------------------------
+
+
+def test_sphere_axes_make_an_ellipsoid_with_those_semi_axes(view):
+    ball = view.add(Sphere((0, 1, 0), 0.5, style="surface", axes=(2.0, 0.5, 1.0)))
+    actor = ball.actors[0]
+    M = np.asarray(actor.user_matrix)
+    world = np.asarray(ball.mesh.points) @ M[:3, :3].T + M[:3, 3]
+    semi = 0.5 * np.array([2.0, 0.5, 1.0])  # radius · axes
+    on_surface = np.sum(((world - [0, 1, 0]) / semi) ** 2, axis=-1)  # (x/a)² + (y/b)² + (z/c)² = 1
+    np.testing.assert_allclose(on_surface, 1.0, atol=1e-5)
+    f0 = view.frame()
+    ball.update(axes=(1.0, 1.0, 1.0))
+    assert changed_fraction(view.frame(), f0) > 0.005
+    for bad in ((1.0, 0.0, 1.0), (1.0, 1.0), (1.0, -2.0, 1.0)):
+        with pytest.raises(ValueError, match="^axes must"):
+            ball.update(axes=bad)
+
+
+def test_points_take_any_count_in_the_same_dataset(view):
+    rng = np.random.default_rng(3)
+    pts = view.add(Points(rng.normal(size=(50, 3)), scalars=np.linspace(0, 1, 50), clim=(0, 1), point_size=8))
+    mesh, actor = pts.mesh, pts.actors[0]
+    f0 = view.frame()
+    assert frame_problems(f0) == []
+    pts.update(rng.normal(size=(200, 3)), scalars=rng.random(200))  # particles born
+    assert pts.mesh is mesh and pts.actors[0] is actor and mesh.n_points == 200 and pts.n == 200
+    np.testing.assert_array_equal(np.asarray(mesh.point_data["value"]).shape, (200,))
+    assert changed_fraction(view.frame(), f0) > 0.005
+    pts.update(np.zeros((0, 3)), scalars=np.zeros(0))  # all dead
+    assert pts.n == 0 and pts.points.shape == (0, 3)
+    view.frame()
+    pts.update([[0.0, 0.0, 0.0]], scalars=[0.5])
+    assert pts.n == 1
+    with pytest.raises(ValueError, match=r"scalars must have shape \(1,\)"):
+        pts.update([[0.0, 0.0, 0.0]], scalars=[0.5, 0.2])
+    with pytest.raises(ValueError, match="needs scalars"):
+        pts.update([[0.0, 0.0, 0.0]])
+    with pytest.raises(ValueError, match="points"):
+        pts.update([[0.0, 0.0]], scalars=[0.5])
+    plain = Points([[0, 0, 0]])
+    with pytest.raises(ValueError, match="made without scalars"):
+        plain.update([[1, 0, 0]], scalars=[1.0])
+
+
+def test_lines_draw_segments_and_take_any_count(view):
+    seg = np.array([[[-1, 0, 0], [1, 0, 0]], [[0, -1, 0], [0, 1, 0]]], float)
+    lines = view.add(Lines(seg, scalars=[0.0, 1.0], line_width=4))
+    mesh = lines.mesh
+    assert mesh.n_lines == 2
+    np.testing.assert_allclose(lines.segments, seg)
+    f0 = view.frame()
+    assert frame_problems(f0) == []
+    lines.update(seg[:1] * 0.5, scalars=[0.5])
+    assert lines.mesh is mesh and mesh.n_lines == 1
+    assert changed_fraction(view.frame(), f0) > 0.001
+    lines.update(np.zeros((0, 2, 3)), scalars=np.zeros(0))
+    assert lines.n == 0
+    view.frame()
+    with pytest.raises(ValueError, match=r"segments must have shape \(n, 2, 3\)"):
+        lines.update(np.zeros((3, 3)), scalars=np.zeros(3))

@@ -9,7 +9,8 @@ Three layers:
 
 ``scene``    pieces of a scene: bone glyphs (a pyramid, base at the head, apex at the end), skeletons, coordinate
              frames, an Euler gimbal, trajectories, meshes with per-vertex scalars, targets, boxes, arcs on a
-             sphere, text. Each piece owns its datasets and actors and updates them **in place**.
+             sphere (or an ellipsoid), point clouds (particles), line segments (springs), text. Each piece
+             owns its datasets and actors and updates them **in place**.
 ``view``     :class:`View`: the plotter, the Image widget, the camera (arcball orbit on drag, zoom on wheel),
              and the rule that all rendering happens on the kernel's main thread.
 ``widgets``  :func:`bind`: sliders, toggles and a Play control wired to an update function, one render per change;
@@ -38,8 +39,10 @@ from .scene import (  # noqa: E402
     Boxes,
     Frames,
     Gimbal,
+    Lines,
     Mesh,
     Piece,
+    Points,
     Sphere,
     Targets,
     Text,
@@ -76,6 +79,8 @@ __all__ = [
     "Boxes",
     "Arc",
     "Sphere",
+    "Points",
+    "Lines",
     "Text",
     "bone_glyph",
     "bone_glyph_points",

@@ -31,6 +31,8 @@ __all__ = [
     "Boxes",
     "Arc",
     "Sphere",
+    "Points",
+    "Lines",
     "Text",
     "bone_glyph",
     "bone_glyph_points",
@@ -801,10 +803,15 @@ class Arc(Piece):
 
 
 class Sphere(Piece):
-    """A sphere (by default a faint wireframe: the arcball's ball); ``update(center=, radius=)`` moves it."""
+    """A sphere (by default a faint wireframe: the arcball's ball), or an ellipsoid with ``axes``.
+
+    ``axes`` ``(sx, sy, sz)`` scales the sphere along the world axes, semi-axes ``radius · (sx, sy, sz)``: a
+    bouncing ball squashed on contact. ``update(center=, radius=, axes=)`` moves, resizes or reshapes it in place.
+    """
 
     def __init__(self, center: Any = (0.0, 0.0, 0.0), radius: float = 1.0, *, color: Any = "#888888",
-                 style: str = "wireframe", opacity: float = 0.35, resolution: int = 24) -> None:
+                 style: str = "wireframe", opacity: float = 0.35, resolution: int = 24,
+                 axes: Any = (1.0, 1.0, 1.0)) -> None:
         super().__init__()
         if style not in ("wireframe", "surface"):
             raise ValueError(f"style must be 'wireframe' or 'surface', got {style!r}")
@@ -812,12 +819,15 @@ class Sphere(Piece):
         self._kwargs = dict(color=_rgb(color, "color"), style=style, opacity=float(opacity))
         if style == "wireframe":
             self._kwargs["lighting"] = False
+        else:
+            self._kwargs["smooth_shading"] = True
         self.center = np.zeros(3)
         self.radius = 1.0
-        self.update(center, radius, _render=False)
+        self.axes = np.ones(3)
+        self.update(center, radius, axes=axes, _render=False)
 
     def _matrix(self) -> np.ndarray:
-        M = np.diag([self.radius, self.radius, self.radius, 1.0])
+        M = np.diag(np.append(self.radius * self.axes, 1.0))
         M[:3, 3] = self.center
         return M
 
@@ -826,15 +836,169 @@ class Sphere(Piece):
         actor.user_matrix = self._matrix()
         return [actor]
 
-    def update(self, center: Any = None, radius: float | None = None, *, _render: bool = True) -> None:
+    @staticmethod
+    def _axes(axes: Any) -> np.ndarray:
+        a = check_vectors(axes, "axes")
+        if a.shape != (3,) or not np.all(a > 0):
+            raise ValueError(f"axes must be three positive scale factors (sx, sy, sz), got {np.asarray(axes).tolist()}")
+        return a
+
+    def update(self, center: Any = None, radius: float | None = None, *, axes: Any = None,
+               _render: bool = True) -> None:
         if center is not None:
             self.center = _points(center, "center", 1)[0]
         if radius is not None:
             self.radius = _positive(radius, "radius")
+        if axes is not None:
+            self.axes = self._axes(axes)
         for actor in self._actors:
             actor.user_matrix = self._matrix()
         if _render:
             self._changed()
+
+    def __repr__(self) -> str:
+        return f"Sphere(center={np.round(self.center, 3).tolist()}, radius={self.radius:g}, axes={np.round(self.axes, 3).tolist()})"
+
+
+class Points(Piece):
+    """A point cloud: particles of a fountain or of smoke, cloth nodes, mocap markers.
+
+    ``points`` ``(n, 3)``, any ``n`` (0 too); ``scalars`` ``(n,)`` colour them through ``cmap`` over a fixed
+    ``clim`` (e.g. a particle's age), otherwise they are ``color``. ``spheres`` draws each point as a shaded
+    ball of ``point_size`` pixels (VTK's point sprites), else as a flat square. ``update(points, scalars)``
+    replaces them in place with any number of points: particles are born and die between frames.
+    """
+
+    def __init__(self, points: Any = None, *, scalars: Any = None, cmap: str = "viridis",
+                 clim: Sequence[float] | None = None, scalar_bar: bool | str = False, color: Any = "#1f77b4",
+                 point_size: float = 6.0, spheres: bool = True, opacity: float = 1.0) -> None:
+        super().__init__()
+        self.has_scalars = scalars is not None
+        self.mesh = pv.PolyData()
+        self.n = 0
+        self._kwargs: dict[str, Any] = dict(point_size=_positive(point_size, "point_size"),
+                                            render_points_as_spheres=bool(spheres), opacity=float(opacity),
+                                            style="points")
+        P = np.zeros((0, 3)) if points is None else points
+        if self.has_scalars:
+            s = as_float_array(scalars, "scalars")
+            if clim is None:
+                lo, hi = (float(s.min()), float(s.max())) if s.size else (0.0, 1.0)
+            else:
+                lo, hi = map(float, clim)
+            if not hi > lo:
+                hi = lo + 1.0
+            self.clim = (lo, hi)
+            self._kwargs.update(scalars="value", cmap=cmap, clim=self.clim, show_scalar_bar=bool(scalar_bar))
+            if scalar_bar:
+                title = scalar_bar if isinstance(scalar_bar, str) else "value"
+                self._kwargs["scalar_bar_args"] = dict(title=title, color="black", vertical=True,
+                                                       position_x=0.89, position_y=0.2, height=0.6, width=0.05,
+                                                       title_font_size=12, label_font_size=11, fmt="%.2f")
+        else:
+            self._kwargs["color"] = _rgb(color, "color")
+        self.update(P, scalars, _render=False)
+
+    def _build(self, plotter):
+        return [self._add_mesh(plotter, self.mesh, **self._kwargs)]
+
+    @property
+    def points(self) -> np.ndarray:
+        return np.asarray(self.mesh.points) if self.n else np.zeros((0, 3))
+
+    def update(self, points: Any, scalars: Any = None, *, _render: bool = True) -> None:
+        """Replace the points, ``(n, 3)`` with any ``n``; ``scalars`` ``(n,)`` is required if made with scalars."""
+        P = np.zeros((0, 3)) if np.size(points) == 0 else _points(points, "points")
+        if self.has_scalars:
+            if scalars is None:
+                raise ValueError("scalars: these Points were made with scalars, so update needs scalars (n,) too")
+            s = as_float_array(scalars, "scalars").reshape(-1) if np.size(scalars) else np.zeros(0)
+            if s.shape != (len(P),):
+                raise ValueError(f"scalars must have shape ({len(P)},), one per point, got shape {shape_str(np.shape(scalars))}")
+        elif scalars is not None:
+            raise ValueError("scalars: these Points were made without scalars; pass scalars= when making them")
+        if len(P) == self.n and self.n:
+            self.mesh.points[:] = P
+            if self.has_scalars:
+                self.mesh.point_data["value"][:] = s
+        else:
+            new = pv.PolyData(P.copy()) if len(P) else pv.PolyData()
+            if self.has_scalars and len(P):
+                new.point_data["value"] = s
+            self.mesh.shallow_copy(new)  # same object: the actor keeps it
+            self.n = len(P)
+        if _render:
+            self._changed()
+
+    def __repr__(self) -> str:
+        return f"Points(n={self.n})"
+
+
+class Lines(Piece):
+    """Many straight segments in one piece: the springs of a cloth, the ticks of a clock face.
+
+    ``segments`` ``(n, 2, 3)`` (start, end); optional ``scalars`` ``(n,)`` colour each segment through ``cmap``
+    over ``clim`` (e.g. a spring's strain). ``update(segments, scalars)`` takes any number of segments.
+    """
+
+    def __init__(self, segments: Any = None, *, scalars: Any = None, cmap: str = "coolwarm",
+                 clim: Sequence[float] | None = None, color: Any = "#333333", line_width: float = 2.0) -> None:
+        super().__init__()
+        self.has_scalars = scalars is not None
+        self.mesh = pv.PolyData()
+        self.n = 0
+        self._kwargs: dict[str, Any] = dict(line_width=float(line_width), lighting=False)
+        if self.has_scalars:
+            s = as_float_array(scalars, "scalars")
+            lo, hi = ((float(s.min()), float(s.max())) if s.size else (0.0, 1.0)) if clim is None else map(float, clim)
+            if not hi > lo:
+                hi = lo + 1.0
+            self.clim = (lo, hi)
+            self._kwargs.update(scalars="value", cmap=cmap, clim=self.clim, show_scalar_bar=False)
+        else:
+            self._kwargs["color"] = _rgb(color, "color")
+        self.update(np.zeros((0, 2, 3)) if segments is None else segments, scalars, _render=False)
+
+    def _build(self, plotter):
+        return [self._add_mesh(plotter, self.mesh, **self._kwargs)]
+
+    @property
+    def segments(self) -> np.ndarray:
+        return np.asarray(self.mesh.points).reshape(-1, 2, 3) if self.n else np.zeros((0, 2, 3))
+
+    def update(self, segments: Any, scalars: Any = None, *, _render: bool = True) -> None:
+        """Replace the segments, ``(n, 2, 3)`` with any ``n``."""
+        S = np.zeros((0, 2, 3)) if np.size(segments) == 0 else check_vectors(segments, "segments")
+        if S.ndim != 3 or S.shape[1] != 2:
+            raise ValueError(f"segments must have shape (n, 2, 3): a start and an end point each, got shape {shape_str(S.shape)}")
+        n = len(S)
+        if self.has_scalars:
+            if scalars is None:
+                raise ValueError("scalars: these Lines were made with scalars, so update needs scalars (n,) too")
+            s = as_float_array(scalars, "scalars").reshape(-1) if np.size(scalars) else np.zeros(0)
+            if s.shape != (n,):
+                raise ValueError(f"scalars must have shape ({n},), one per segment, got shape {shape_str(np.shape(scalars))}")
+        elif scalars is not None:
+            raise ValueError("scalars: these Lines were made without scalars; pass scalars= when making them")
+        if n == self.n and n:
+            self.mesh.points[:] = S.reshape(-1, 3)
+            if self.has_scalars:
+                self.mesh.cell_data["value"][:] = s
+        else:
+            if n:
+                cells = np.column_stack([np.full(n, 2), 2 * np.arange(n), 2 * np.arange(n) + 1]).ravel()
+                new = pv.PolyData(S.reshape(-1, 3).copy(), lines=cells)
+                if self.has_scalars:
+                    new.cell_data["value"] = s
+            else:
+                new = pv.PolyData()
+            self.mesh.shallow_copy(new)
+            self.n = n
+        if _render:
+            self._changed()
+
+    def __repr__(self) -> str:
+        return f"Lines(n={self.n})"
 
 
 _TEXT_POSITIONS = ("lower_left", "lower_right", "upper_left", "upper_right", "lower_edge", "upper_edge",
