@@ -83,7 +83,7 @@ def run_in_process(exercise, paths: list[Path]) -> float:
                 args = codec.decode(pc.encoded["args"], callables=True)
                 kwargs = codec.decode(pc.encoded["kwargs"], callables=True)
                 try:
-                    got = codec.decode(codec.encode(fn(*args, **kwargs), objects=True), callables=False)
+                    got = codec.decode(codec.encode(spec.apply(fn, *args, **kwargs), objects=True), callables=False)
                 except Exception:  # noqa: BLE001 - stubs and wrong answers
                     continue
                 try:

@@ -1,4 +1,4 @@
-"""The seven exercises: their specs, the release of the student notebooks, the self-check, the notebooks themselves.
+"""The eight exercises: their specs, the release of the student notebooks, the self-check, the notebooks themselves.
 
 What is proved here:
 
@@ -11,6 +11,7 @@ What is proved here:
 * cases are deterministic: the public ones never change, the hidden ones are the same for the same seed and
   differ between seeds;
 * the hints fire for the classic mistakes, written here as small wrong implementations;
+* the time steps are graded along trajectories by a trusted driver, which reports the first step that diverges;
 * the self-check prints "not attempted yet" for a stub and input / expected / got / tolerance for a wrong answer;
 * every notebook, source and student version, runs top to bottom (in this process, views included).
 """
@@ -28,8 +29,8 @@ import nbformat
 import numpy as np
 import pytest
 
-from coursekit import ik, quaternions as qt, rotations as rot, skeleton as sk, skinning, splines
-from coursekit.grading import recipes, release, selfcheck
+from coursekit import ik, physics, quaternions as qt, rotations as rot, skeleton as sk, skinning, splines
+from coursekit.grading import drivers, recipes, release, selfcheck
 from coursekit.grading.exercises import EXERCISE_IDS, all_exercises, find_function, get_exercise
 from coursekit.grading.exercises._common import (
     callable_arg,
@@ -50,6 +51,7 @@ EXPECTED_FUNCTIONS = {
     "05_inverse_kinematics": ["jacobian", "line_search", "projected_gradient_descent"],
     "06_morphing": ["sphere", "torus", "blend"],
     "07_skinning": ["linear_blend_skinning"],
+    "08_physics": ["spring_forces", "explicit_euler_step", "verlet_step"],
 }
 
 
@@ -77,7 +79,7 @@ def all_cases(spec, seeds=(0, 1)):
 
 
 # ---------------------------------------------------------------------------------------------- the specs
-def test_the_seven_exercises_and_their_functions():
+def test_the_eight_exercises_and_their_functions():
     assert EXERCISE_IDS == tuple(EXPECTED_FUNCTIONS)
     names = []
     for ex in all_exercises():
@@ -115,7 +117,7 @@ def test_the_reference_passes_every_case(exercise_id):
         seeds = (0,) if spec.name == "projected_gradient_descent" else (0, 1, 2)
         for case in all_cases(spec, seeds):
             args, kwargs = decode_case(case)
-            expected = spec.reference(*args, **kwargs)
+            expected = spec.apply(spec.reference, *args, **kwargs)  # through the driver, if the spec has one
             verdict = spec.compare(to_plain(expected), expected, case)
             assert verdict.passed and verdict.score_fraction == 1.0, (spec.name, case.name, verdict)
             assert "tolerance" in verdict.message or spec.name == "line_search", (spec.name, verdict.message)
@@ -370,6 +372,60 @@ def _lbs_no_translation(rest_vertices, transforms, weights, normalize=False):
     return np.einsum("vj,...jab,vb->...va", w, np.asarray(transforms, float), x)[..., :3]
 
 
+def _springs_reversed(x, springs, rest_lengths, stiffness, *, velocities=None, damping=0.0):
+    return -physics.spring_forces(x, springs, rest_lengths, stiffness, velocities=velocities, damping=damping)
+
+
+def _springs_no_rest_length(x, springs, rest_lengths, stiffness, *, velocities=None, damping=0.0):
+    return physics.spring_forces(x, springs, np.zeros(len(springs)), stiffness, velocities=velocities, damping=damping)
+
+
+def _springs_by_fancy_index(x, springs, rest_lengths, stiffness, *, velocities=None, damping=0.0):
+    x, s = np.asarray(x, float), np.asarray(springs)
+    d = x[..., s[:, 1], :] - x[..., s[:, 0], :]
+    length = np.linalg.norm(d, axis=-1, keepdims=True)
+    f = np.asarray(stiffness, float)[..., None] * (length - np.asarray(rest_lengths)[:, None]) * d / np.where(length > 0, length, 1)
+    if velocities is not None:
+        v = np.asarray(velocities, float)
+        u = d / np.where(length > 0, length, 1)
+        f = f + np.asarray(damping, float)[..., None] * np.sum((v[..., s[:, 1], :] - v[..., s[:, 0], :]) * u, axis=-1, keepdims=True) * u
+    F = np.zeros(np.broadcast_shapes(x.shape, f.shape[:-2] + x.shape[-2:]))
+    F[..., s[:, 0], :] += f  # a repeated index adds once
+    F[..., s[:, 1], :] -= f
+    return F
+
+
+def _springs_one_end(x, springs, rest_lengths, stiffness, *, velocities=None, damping=0.0):
+    x, s = np.asarray(x, float), np.asarray(springs)
+    F = np.zeros_like(x)
+    for b, (i, j) in enumerate(s):
+        d = x[..., j, :] - x[..., i, :]
+        length = np.linalg.norm(d, axis=-1, keepdims=True)
+        k = np.broadcast_to(stiffness, (len(s),))[b]
+        F[..., i, :] += k * (length - rest_lengths[b]) * np.where(length > 0, d / np.where(length > 0, length, 1), 0)
+    return F
+
+
+def _springs_damper_not_projected(x, springs, rest_lengths, stiffness, *, velocities=None, damping=0.0):
+    F = physics.spring_forces(x, springs, rest_lengths, stiffness)
+    if velocities is not None:
+        s, v = np.asarray(springs), np.asarray(velocities, float)
+        for b, (i, j) in enumerate(s):
+            c = np.broadcast_to(damping, (len(s),))[b]
+            F[..., i, :] += c * (v[..., j, :] - v[..., i, :])
+            F[..., j, :] -= c * (v[..., j, :] - v[..., i, :])
+    return F
+
+
+def _verlet_with_dt(x, x_prev, a, dt):
+    return 2 * np.asarray(x) - x_prev + dt * np.asarray(a), x
+
+
+def _verlet_new_twice(x, x_prev, a, dt):
+    x_new = 2 * np.asarray(x) - x_prev + dt**2 * np.asarray(a)
+    return x_new, x_new
+
+
 @pytest.mark.parametrize(
     "name, wrong, hint",
     [
@@ -394,6 +450,14 @@ def _lbs_no_translation(rest_vertices, transforms, weights, normalize=False):
         ("blend", _blend_unnormalized, "do not sum to one"),
         ("linear_blend_skinning", _lbs_ignores_normalize, "normalize=True"),
         ("linear_blend_skinning", _lbs_no_translation, "translations are missing"),
+        ("spring_forces", _springs_reversed, "wrong sign: a stretched spring"),
+        ("spring_forces", _springs_no_rest_length, "rest length is missing"),
+        ("spring_forces", _springs_by_fancy_index, "np.add.at"),
+        ("spring_forces", _springs_one_end, "Newton's third law"),
+        ("spring_forces", _springs_damper_not_projected, "only ALONG the spring"),
+        ("explicit_euler_step", physics.semi_implicit_euler_step, "semi-implicit Euler"),
+        ("verlet_step", _verlet_with_dt, "dt² a, not dt a"),
+        ("verlet_step", _verlet_new_twice, "Returning x_new twice"),
     ],
 )
 def test_a_hint_names_the_classic_mistake(name, wrong, hint):
@@ -406,6 +470,105 @@ def test_a_hint_only_where_the_mistake_shows():
     # a 4×4 about the wrong axis is caught, but the degrees hint must not fire for it
     hints = failed_hints(named("rot_x", lambda theta: rot.rot_y(theta)))
     assert any("y axis" in h for h in hints) and not any("radians" in h for h in hints)
+
+
+# ---------------------------------------------------------------------------------------------- trajectories
+def _trajectory_case(name="explicit_euler_step", case_name="mass_on_spring"):
+    _, spec = find_function(name)
+    case = next(c for c in spec.public_cases() if c.name == case_name)
+    args, kwargs = decode_case(case)
+    return spec, case, args, kwargs, spec.apply(spec.reference, *args, **kwargs)
+
+
+def test_the_trajectory_driver_reports_the_first_diverging_step():
+    spec, case, args, kwargs, expected = _trajectory_case()
+    calls = []
+
+    def drifts_later(x, v, a, dt):  # right for three steps, then a little off
+        calls.append(1)
+        x_new, v_new = x + dt * v, v + dt * a
+        return (x_new + 1e-6, v_new) if len(calls) >= 4 else (x_new, v_new)
+
+    v = spec.compare(to_plain(spec.apply(drifts_later, *args, **kwargs)), expected, case)
+    assert not v.passed and "the trajectories first diverge at step 4 of 20 (t = 0.08): x[1] is" in v.message
+    assert "tolerance: |got − expected| ≤ 1e-09 × 1.5 for x, 1e-09 × 3.54 for v" in v.message
+    assert "the first 3 steps match" in v.hint
+    assert len(calls) == 20 and spec.compare(to_plain(expected), expected, case).message.startswith("all 20 steps match")
+    # rounding-size differences (1e-13 per step, 1e4 times the float64 ones) are within the tolerance
+    close = to_plain(spec.apply(lambda x, v, a, dt: (x + dt * v + 1e-13, v + dt * a), *args, **kwargs))
+    assert spec.compare(close, expected, case).passed
+
+
+def test_the_trajectory_driver_feeds_each_step_the_state_returned_and_copies_it():
+    spec, case, args, kwargs, expected = _trajectory_case()
+    seen = []
+
+    def in_place(x, v, a, dt):  # writes into its arguments: the recorded trajectory must not change
+        seen.append((x.copy(), v.copy()))
+        x += dt * v
+        v += dt * a
+        return x, v
+
+    got = to_plain(spec.apply(in_place, *args, **kwargs))
+    assert spec.compare(got, expected, case).passed
+    assert got["state"] == ["x", "v"] and got["completed"] == 20 and got["x"].shape == (21, 2, 3)
+    assert all(np.array_equal(sx, gx) and np.array_equal(sv, gv) for (sx, sv), gx, gv in zip(seen, got["x"], got["v"]))
+    # the accelerations are coursekit's: spring force / mass, and 0 at the pinned particle
+    system, dt, _ = args
+    a0 = physics.spring_forces(system["x"], system["springs"], system["rest_lengths"], system["stiffness"])
+    a0[0] = 0.0
+    assert np.allclose(got["v"][1], system["v"] + dt * a0)
+
+
+def test_the_trajectory_driver_stops_at_a_step_that_returns_no_state():
+    spec, case, args, kwargs, expected = _trajectory_case("verlet_step", "chain")
+    calls = []
+
+    def flattens(x, x_prev, a, dt):
+        calls.append(1)
+        x_new = 2 * x - x_prev + dt * dt * a
+        return (x_new.reshape(-1), x) if len(calls) == 3 else (x_new, x)
+
+    got = to_plain(spec.apply(flattens, *args, **kwargs))
+    assert got["completed"] == 2 and got["problem"] == "step 3: x_new has shape (9,), expected (3, 3) (the shape of x)"
+    v = spec.compare(got, expected, case)
+    assert not v.passed and v.message.startswith("step 3: x_new has shape (9,)") and "the 2 steps before match" in v.message
+    nan = to_plain(spec.apply(lambda x, x_prev, a, dt: (x * np.nan, x), *args, **kwargs))
+    assert nan["completed"] == 1 and "NaN" in nan["problem"]
+    assert "first diverge at step 1" in spec.compare(nan, expected, case).message
+
+
+def test_a_step_that_raises_is_reported_with_its_step():
+    spec, case, args, kwargs, _ = _trajectory_case()
+    calls = []
+
+    def breaks(x, v, a, dt):
+        calls.append(1)
+        if len(calls) == 3:
+            raise ZeroDivisionError("oops")
+        return x + dt * v, v + dt * a
+
+    with pytest.raises(ZeroDivisionError) as info:
+        spec.apply(breaks, *args, **kwargs)
+    assert info.value.__notes__ == ["at step 3 of 20"]
+    with pytest.raises(NotImplementedError):  # a stub stays a stub ("not attempted")
+        spec.apply(named("explicit_euler_step", lambda x, v, a, dt: (_ for _ in ()).throw(NotImplementedError())), *args)
+    calls.clear()
+    r = report(named("explicit_euler_step", breaks))
+    errors = [c.error for c in r.results if c.status == "error"]
+    assert errors and "explicit_euler_step raised ZeroDivisionError: oops (at step" in errors[0] and "in breaks, line" in errors[0]
+
+
+def test_drivers_are_only_the_registered_ones():
+    assert set(drivers.DRIVERS) == {"trajectory_xv", "trajectory_verlet"}
+    with pytest.raises(ValueError, match="driver: no driver 'exec'"):
+        drivers.get_driver("exec")
+    with pytest.raises(ValueError, match="system has unknown keys"):
+        drivers.trajectory_xv(physics.explicit_euler_step, {"x": np.zeros((1, 3)), "v": np.zeros((1, 3)), "code": 1}, 0.1, 2)
+    with pytest.raises(ValueError, match="gives 'v', not 'x_prev'"):
+        drivers.trajectory_xv(physics.explicit_euler_step, {"x": np.zeros((1, 3)), "x_prev": np.zeros((1, 3))}, 0.1, 2)
+    for name in ("explicit_euler_step", "verlet_step"):
+        assert find_function(name)[1].driver in drivers.DRIVERS
 
 
 # ---------------------------------------------------------------------------------------------- comparisons

@@ -1,7 +1,8 @@
 """The grader engine: codec, extraction, sandbox, scoring, reports, the CLI, and adversarial submissions.
 
 The exercise graded here is a small one of our own (quaternion ``multiply`` and ``conjugate``), so these tests
-do not depend on the seven course exercises; one test at the end grades a course exercise through the CLI.
+do not depend on the course exercises; one test grades a course exercise through the CLI, and one the time steps
+of exercise 08 along trajectories (through its trusted driver) in the real sandbox.
 Expected values come from coursekit's reference at grading time; the fixtures' own correct code is an
 independent implementation (written out from the lecture's formula).
 """
@@ -231,7 +232,7 @@ def test_codec_skeletons_and_callables():
 
 
 def test_no_pickle_anywhere_in_the_grader():
-    for name in ("codec", "worker", "sandbox", "grade", "extract"):
+    for name in ("codec", "worker", "sandbox", "grade", "extract", "drivers"):
         src = Path(codec.__file__).with_name(f"{name}.py").read_text()
         tree = ast.parse(src)
         imported = {a.name for n in ast.walk(tree) if isinstance(n, (ast.Import, ast.ImportFrom)) for a in n.names}
@@ -594,6 +595,70 @@ def test_cli_grades_a_course_exercise(tmp_path):
     row = (tmp_path / "o" / "grades.csv").read_text().splitlines()[1].split(",")
     assert row[:5] == ["copycat", "01_euler_angles", f"{ex.max_score:g}", f"{ex.max_score:g}", "passed"]
     assert "uses coursekit.rotations" in (tmp_path / "o" / "copycat.md").read_text()
+
+
+_PHYSICS = """
+import numpy as np
+
+def spring_forces(x, springs, rest_lengths, stiffness, *, velocities=None, damping=0.0):
+    x = np.asarray(x, dtype=float)
+    F = np.zeros(x.shape)
+    k = np.broadcast_to(np.asarray(stiffness, dtype=float), (len(springs),))
+    c = np.broadcast_to(np.asarray(damping, dtype=float), (len(springs),))
+    for b, (i, j) in enumerate(np.asarray(springs)):
+        d = x[..., j, :] - x[..., i, :]
+        length = np.linalg.norm(d, axis=-1, keepdims=True)
+        u = np.where(length > 0, d / np.where(length > 0, length, 1.0), 0.0)
+        f = k[b] * (length - rest_lengths[b]) * u
+        if velocities is not None:
+            dv = np.asarray(velocities, dtype=float)[..., j, :] - np.asarray(velocities, dtype=float)[..., i, :]
+            f = f + c[b] * np.sum(dv * u, axis=-1, keepdims=True) * u
+        F[..., i, :] += f
+        F[..., j, :] -= f
+    return F
+
+STEPS = []
+
+def explicit_euler_step(x, v, a, dt):
+    STEPS.append(1)
+    if RAISE_AT and len(STEPS) == RAISE_AT:
+        raise FloatingPointError("the step blew up")
+    return x + dt * v, v + dt * a
+
+def verlet_step(x, x_prev, a, dt):
+    return 2 * x - x_prev + dt * dt * a, x
+"""
+
+
+def test_a_physics_submission_is_graded_along_trajectories_in_the_sandbox(tmp_path):
+    # the 08 exercise's step functions run through its trusted driver inside the real worker
+    subs = tmp_path / "subs"
+    subs.mkdir()
+    (subs / "good.py").write_text(_PHYSICS.replace("STEPS = []", "STEPS = []\nRAISE_AT = 0"))
+    # the first case is one step, the second ("falling") ten: the 4th call is its step 3
+    (subs / "raises.py").write_text(_PHYSICS.replace("STEPS = []", "STEPS = []\nRAISE_AT = 4"))
+    (subs / "wrong.py").write_text(_PHYSICS.replace("STEPS = []", "STEPS = []\nRAISE_AT = 0")
+                                   .replace("return 2 * x - x_prev + dt * dt * a, x", "return 2 * x - x_prev + dt * a, x"))
+    results = {r.student: r for r in grade_batch("08_physics", [subs], tmp_path / "out", jobs=2)}
+    good, raises, wrong = results["good"], results["raises"], results["wrong"]
+    assert (good.status, good.score, good.max_score) == ("passed", 10.0, 10.0) and not good.flags, good.messages
+    assert all(c.status == "passed" for f in good.functions.values() for c in f.cases)
+    steps = good.functions["verlet_step"].cases
+    assert "all 20 steps match" in steps[2].message and steps[2].call.startswith("trajectory_verlet(verlet_step, {'x':")
+
+    euler = raises.functions["explicit_euler_step"]
+    assert euler.status == "error" and raises.functions["verlet_step"].status == "passed"
+    falling = next(c for c in euler.cases if c.name == "falling")
+    assert falling.status == "error" and falling.points == 0.0
+    assert "FloatingPointError: the step blew up (at step 3 of 10)" in falling.message and "in explicit_euler_step" in falling.message
+    assert sum(c.status == "passed" for c in euler.cases) == len(euler.cases) - 1  # the rest ran, the worker lived
+
+    verlet = wrong.functions["verlet_step"]
+    assert verlet.status == "failed" and verlet.points == 0.0 and wrong.score == 7.0
+    assert all("first diverge at step 1 of" in c.message for c in verlet.cases)
+    assert all("dt² a, not dt a" in c.hint for c in verlet.cases)
+    md = (tmp_path / "out" / "wrong.md").read_text()
+    assert "first diverge at step 1 of 20" in md and "tolerance: |got − expected| ≤ 1e-09 ×" in md
 
 
 # ---------------------------------------------------------------------------------------------- adversarial

@@ -17,7 +17,9 @@ How a case is decided (all here, never in the worker):
 * hidden cases are drawn from ``FunctionSpec.hidden_cases(rng)`` with ``rng`` seeded from
   ``(salt, exercise, student, function)``; the expected value of every case is coursekit's reference,
   called here at grading time on the same decoded inputs the student's function gets. If the reference
-  *raises*, the case expects the student's function to raise the same exception type;
+  *raises*, the case expects the student's function to raise the same exception type. A function with a
+  ``driver`` (:mod:`coursekit.grading.drivers`) is called through it on both sides: the worker sends
+  ``driver(student_fn, ...)``, the expected value is ``driver(reference, ...)`` (``FunctionSpec.apply``);
 * the student's return value comes back as plain data and is compared by the function's ``compare``
   (which knows the math); a non-plain object arrives as the inert dict ``{"__object__": type name, "attrs": {...}}``;
 * statuses: ``passed``/``failed`` from the :class:`~coursekit.grading.spec.Verdict`; ``not attempted``
@@ -243,9 +245,11 @@ def _summ(v: Any, depth: int) -> str:
     return r
 
 
-def _call_text(fn: str, case: Case) -> str:
+def _call_text(fn: str, case: Case, driver: str | None = None) -> str:
     args = [summarize(a, 100) for a in case.args]
     args += [f"{k}={summarize(v, 100)}" for k, v in case.kwargs.items()]
+    if driver is not None:  # the case is the driver's call, with the function as its first argument
+        return f"{driver}({', '.join([fn] + args)})"
     return f"{fn}({', '.join(args)})"
 
 
@@ -293,7 +297,7 @@ def _expected(spec: FunctionSpec, encoded: dict) -> Any:
     args = codec.decode(encoded["args"], callables=True)
     kwargs = codec.decode(encoded["kwargs"], callables=True)
     try:
-        return spec.reference(*args, **kwargs)
+        return spec.apply(spec.reference, *args, **kwargs)
     except Exception as exc:  # noqa: BLE001 - the case expects this exception
         return Raised(type(exc).__name__, str(exc))
 
@@ -329,7 +333,8 @@ def _prepare(spec: FunctionSpec, ex: ExerciseSpec, student: str, salt: str, ctx:
     return prepared, seed
 
 
-_MATH_MODULES = ("rotations", "quaternions", "arcball", "matrix_stack", "skeleton", "splines", "ik", "morph", "skinning")
+_MATH_MODULES = ("rotations", "quaternions", "arcball", "matrix_stack", "skeleton", "splines", "ik", "morph", "skinning",
+                 "physics")
 
 
 def _reference_targets(spec: FunctionSpec) -> list[str]:
@@ -380,7 +385,7 @@ def _case_from_event(ev: dict, pc: _PreparedCase, spec: FunctionSpec, plan: Modu
         public=case.public,
         max_points=pc.max_points,
         description=case.description if case.public else "",
-        call=_call_text(spec.name, case) if case.public else "",
+        call=_call_text(spec.name, case, spec.driver) if case.public else "",
         seconds=float(ev.get("seconds", 0.0)) if isinstance(ev.get("seconds"), (int, float)) else None,
         output=str(ev.get("output", ""))[:OUTPUT_KEEP],
         output_bytes=int(ev.get("output_bytes", 0)) if isinstance(ev.get("output_bytes"), int) else 0,
@@ -442,7 +447,7 @@ def _missing_case(pc: _PreparedCase, spec: FunctionSpec, status: str, message: s
     c = pc.case
     return CaseResult(
         name=c.name or f"case {pc.index + 1}", public=c.public, status=status, points=0.0, max_points=pc.max_points,
-        message=message, description=c.description if c.public else "", call=_call_text(spec.name, c) if c.public else "",
+        message=message, description=c.description if c.public else "", call=_call_text(spec.name, c, spec.driver) if c.public else "",
     )
 
 
@@ -516,7 +521,8 @@ class _Run:
                        "future": list(self.plan.future_flags), "skip": sorted(self.skip)},
             "preload": self.preload,
             "tripwires": self.tripwires,
-            "functions": [{"name": s.name, "cases": [{"index": pc.index, **pc.encoded} for pc in rest]} for s, rest in pending],
+            "functions": [{"name": s.name, "driver": s.driver, "cases": [{"index": pc.index, **pc.encoded} for pc in rest]}
+                          for s, rest in pending],
             "output_keep": OUTPUT_KEEP,
         }
 
@@ -804,6 +810,8 @@ def grade_submission(
     preload = sorted({t.rsplit(".", 1)[0] for t in tripwires} | {"coursekit.skeleton"})
     if any(_has_callable(pc.encoded) for pcs in prepared.values() for pc in pcs):
         preload.append("coursekit.grading.recipes")
+    if any(s.driver is not None for s in ex.functions):
+        preload.append("coursekit.grading.drivers")
     # Functions that are not defined at all need no worker.
     run_specs = []
     for spec in ex.functions:

@@ -14,7 +14,8 @@ the place in the student's code where it happened.
 This runs **in the student's kernel**: fine for feedback, useless as a grade (the student controls the kernel).
 Grading runs the same cases, and hidden random ones, in a separate process (``coursekit grade``). The
 comparisons are the grader's own (:mod:`coursekit.grading.exercises`); the returned value is first turned into
-plain data exactly as the grader receives it from its worker.
+plain data exactly as the grader receives it from its worker. A function graded through a driver (a time step
+along a whole trajectory, :mod:`coursekit.grading.drivers`) is checked through the same driver.
 
 :func:`attempt` is for the exercise notebooks' "try it" views: it calls a student function and returns its
 value, or ``None`` with a short message while the function is a stub or fails, so a view stays usable.
@@ -107,7 +108,7 @@ class CheckReport:
         verdict = r.verdict or Verdict(False, "")
         why, tolerance = _split_tolerance(verdict.message)
         out.append(f"{_INDENT}expected:  " + _indent(_format_expected(self.spec, r.expected, r.case)))
-        out.append(f"{_INDENT}got:       " + _indent(fmt(r.got)))
+        out.append(f"{_INDENT}got:       " + _indent(_format_got(self.spec, r.got, r.case)))
         if why:
             out.append(f"{_INDENT}why:       " + _indent(why))
         if tolerance:
@@ -138,8 +139,14 @@ def _format_input(spec: FunctionSpec | None, case: Case) -> str:
     names: list[str] = []
     if spec is not None:
         try:
-            names = [p.name for p in inspect.signature(spec.reference).parameters.values()
-                     if p.kind in (p.POSITIONAL_ONLY, p.POSITIONAL_OR_KEYWORD)]
+            if spec.driver is not None:  # the case's arguments are the driver's, after the function itself
+                from .drivers import get_driver
+
+                names = [p.name for p in inspect.signature(get_driver(spec.driver)).parameters.values()
+                         if p.kind in (p.POSITIONAL_ONLY, p.POSITIONAL_OR_KEYWORD)][1:]
+            else:
+                names = [p.name for p in inspect.signature(spec.reference).parameters.values()
+                         if p.kind in (p.POSITIONAL_ONLY, p.POSITIONAL_OR_KEYWORD)]
         except (TypeError, ValueError):
             names = []
     items = [(names[i] if i < len(names) else f"arg{i}", a) for i, a in enumerate(case.args)]
@@ -158,6 +165,16 @@ def _format_expected(spec: FunctionSpec | None, expected: Any, case: Case) -> st
     return fmt(to_plain(expected))
 
 
+def _format_got(spec: FunctionSpec | None, got: Any, case: Case) -> str:
+    describe = getattr(spec.compare, "describe_got", None) if spec is not None else None
+    if callable(describe):
+        try:
+            return str(describe(got, case))
+        except Exception:
+            pass
+    return fmt(got)
+
+
 def _student_error(exc: BaseException, name: str) -> str:
     tb = traceback.extract_tb(exc.__traceback__)
     where = ""
@@ -170,6 +187,9 @@ def _student_error(exc: BaseException, name: str) -> str:
         where = f" (in {frame.name}, line {frame.lineno}" + (f": {line}" if line else "") + ")"
         break
     text = str(exc).strip().splitlines()[0] if str(exc).strip() else ""
+    notes = [n for n in (getattr(exc, "__notes__", None) or [])[:3] if isinstance(n, str) and n]
+    if notes:  # a driver's "at step 3 of 10"
+        text = f"{text} ({'; '.join(notes)})" if text else "; ".join(notes)
     return f"{name} raised {type(exc).__name__}" + (f": {text}" if text else "") + where
 
 
@@ -188,7 +208,7 @@ def check_report(fn: Callable[..., Any], exercise: str | None = None) -> CheckRe
         args, kwargs = decode_case(c)
         try:
             with np.errstate(all="ignore"):
-                raw = fn(*args, **kwargs)
+                raw = spec.apply(fn, *args, **kwargs)
         except NotImplementedError:
             report.results.append(CaseResult(c, "not attempted"))
             continue
@@ -197,7 +217,7 @@ def check_report(fn: Callable[..., Any], exercise: str | None = None) -> CheckRe
             continue
         got = to_plain(raw)
         ref_args, ref_kwargs = decode_case(c)
-        expected = spec.reference(*ref_args, **ref_kwargs)
+        expected = spec.apply(spec.reference, *ref_args, **ref_kwargs)
         try:
             verdict = spec.compare(got, expected, c)
         except Exception as exc:  # a value the comparison cannot read at all

@@ -7,6 +7,9 @@ names and signatures. For each function the exercise gives:
   :mod:`coursekit.grading.codec` for skeletons and callables), so they can cross into the sandboxed worker and
   back without pickle. Public cases are fixed; hidden cases are drawn from a generator seeded per student;
 * the reference: coursekit's own function, called **in the grader's process** to get the expected value;
+* optionally a **driver** (:mod:`coursekit.grading.drivers`): trusted code that calls the function several
+  times (a time step over a whole trajectory) and returns plain data; the case is then
+  ``driver(fn, *args, **kwargs)``, for the student's function and the reference alike;
 * a comparison that knows the math (rotations, not quaternion signs; any IK answer that reaches the target
   within the limits; ...) and returns a :class:`Verdict` whose message states the tolerance;
 * hints for the usual mistakes, chosen by looking at what came back.
@@ -67,6 +70,20 @@ class FunctionSpec:
     compare: Callable[[Any, Any, Case], Verdict]
     timeout: float = 10.0  # seconds of CPU for all this function's cases in the worker
     description: str = ""
+    driver: str | None = None  # a name of coursekit.grading.drivers.DRIVERS: how a case calls the function
+
+    def apply(self, fn: Callable[..., Any], *args: Any, **kwargs: Any) -> Any:
+        """What a case gets from ``fn``: ``fn(*args, **kwargs)``, or ``DRIVERS[driver](fn, *args, **kwargs)``.
+
+        The grader (with the reference), the self-check and the hints (with the student's function or a
+        usual mistake) all call through here; the worker does the same with the driver it resolved before
+        the submission ran.
+        """
+        if self.driver is None:
+            return fn(*args, **kwargs)
+        from .drivers import get_driver
+
+        return get_driver(self.driver)(fn, *args, **kwargs)
 
 
 @dataclass(frozen=True)

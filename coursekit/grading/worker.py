@@ -10,12 +10,15 @@ never imported by the grader itself. It
    ``def``/``class`` whose decorator fails is retried without its decorators; display-only imports are
    bound to inert stand-ins), with its output captured;
 4. calls each function on each case, with fresh inputs decoded from the job, its stdout/stderr captured
-   and capped, and reports the encoded return value or the exception;
+   and capped, and reports the encoded return value or the exception. A function with a ``driver`` (a name
+   of ``coursekit.grading.drivers.DRIVERS``, resolved before any student code runs) is called through it:
+   the case's value is ``driver(fn, *args, **kwargs)``, plain data built by trusted code;
 5. writes one JSON line per event to its result fd (``COURSEKIT_RESULT_FD``) and leaves with ``os._exit``.
 
 Job: ``{"module": {"filename", "source", "statements": [{"code", "line", "kind", "names"}], "future": [...],
 "skip": [index, ...]}, "preload": [module, ...], "tripwires": ["coursekit.mod.name", ...], "functions":
-[{"name", "cases": [{"index", "args", "kwargs"}]}], "output_keep": int, "limits": {...}, "uid": int | None}``.
+[{"name", "driver": name | None, "cases": [{"index", "args", "kwargs"}]}], "output_keep": int, "limits": {...},
+"uid": int | None}``.
 
 Events: ``ready``, ``stmt`` (about to run statement *index*), ``stmt_error``, ``loaded``, ``function``
 (found or not), ``case_start``, ``case`` (``ok`` with ``value``, or ``error``), ``reference_call``,
@@ -166,6 +169,14 @@ def _error(exc: BaseException, *, limit: int = 8) -> dict:
         mro = [k.__name__ for k in type(exc).__mro__ if isinstance(getattr(k, "__name__", None), str)][:12]
     except BaseException:  # noqa: BLE001
         mro = []
+    try:  # notes (a driver's "at step 3 of 10") belong to the message
+        notes = getattr(exc, "__notes__", None)
+        if type(notes) is list:
+            extra = [n[:200] for n in notes[:3] if type(n) is str and n]
+            if extra:
+                msg = f"{msg} ({'; '.join(extra)})" if msg else "; ".join(extra)
+    except BaseException:  # noqa: BLE001
+        pass
     return {
         "type": type(exc).__name__ if isinstance(type(exc).__name__, str) else "Exception",
         "mro": mro,
@@ -314,6 +325,16 @@ def main() -> None:
     encode, decode = codec.encode, codec.decode
     state: dict = {"function": None, "reported": set()}
     _install_tripwires(job.get("tripwires", []), state)
+    # Drivers are looked up now, before the submission runs: it cannot swap them for its own.
+    drivers: dict = {}
+    wanted = sorted({f["driver"] for f in job.get("functions", []) if isinstance(f.get("driver"), str)})
+    if wanted:
+        try:
+            from coursekit.grading.drivers import DRIVERS
+
+            drivers = {name: DRIVERS[name] for name in wanted if name in DRIVERS}
+        except Exception as exc:  # noqa: BLE001
+            _send({"event": "worker_error", "message": f"could not load the drivers: {exc}"})
 
     mod = job["module"]
     source = mod.get("source", "")
@@ -370,10 +391,14 @@ def main() -> None:
             continue
         _send({"event": "function", "name": name, "found": True})
         state["function"] = name
+        driver_name = fn.get("driver")
+        driver = drivers.get(driver_name) if isinstance(driver_name, str) else None
         for case in fn.get("cases", []):
             idx = case["index"]
             _send({"event": "case_start", "function": name, "index": idx})
             try:
+                if driver_name is not None and driver is None:
+                    raise LookupError(f"unknown driver {driver_name!r}")
                 args = decode(case.get("args", []), callables=True)
                 kwargs = decode(case.get("kwargs", {}), callables=True)
             except BaseException as exc:  # noqa: BLE001
@@ -383,7 +408,7 @@ def main() -> None:
             sys.stdout = sys.stderr = sink
             t0, c0 = time.perf_counter(), time.process_time()
             try:
-                value = obj(*args, **dict(kwargs))
+                value = obj(*args, **dict(kwargs)) if driver is None else driver(obj, *args, **dict(kwargs))
                 ok = True
             except BaseException as exc:  # noqa: BLE001 - SystemExit, KeyboardInterrupt, MemoryError...
                 ok = False

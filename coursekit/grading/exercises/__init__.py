@@ -1,4 +1,4 @@
-"""The seven exercises, as the grader and the self-check see them: one module per exercise.
+"""The eight exercises, as the grader and the self-check see them: one module per exercise.
 
 ===========================  ===========================================================  =======================
 exercise id                  functions students write (coursekit's names and signatures)   module
@@ -11,11 +11,14 @@ exercise id                  functions students write (coursekit's names and sig
 ``05_inverse_kinematics``    ``jacobian``, ``line_search``, ``projected_gradient_descent``  :mod:`.inverse_kinematics`
 ``06_morphing``              ``sphere``, ``torus``, ``blend``                              :mod:`.morphing`
 ``07_skinning``              ``linear_blend_skinning``                                     :mod:`.skinning`
+``08_physics``               ``spring_forces``, ``explicit_euler_step``, ``verlet_step``   :mod:`.physics`
 ===========================  ===========================================================  =======================
 
 Each module defines one :class:`~coursekit.grading.spec.FunctionSpec` per function (points, fixed public
 cases, hidden cases drawn from a seeded ``numpy.random.Generator``, coursekit's function as the reference, a
 comparison that knows the math and states its tolerance, hints for the usual mistakes) and ``EXERCISE``.
+A function whose cases are not one call (a time step, graded along a trajectory) names a ``driver`` of
+:mod:`coursekit.grading.drivers`.
 
 A comparison may carry ``describe_expected(expected, case) -> str`` as an attribute when the expected value is
 not one answer but a set of them (any IK pose that reaches the targets): reports show that text as "expected".
@@ -37,6 +40,7 @@ _MODULES = {
     "05_inverse_kinematics": "inverse_kinematics",
     "06_morphing": "morphing",
     "07_skinning": "skinning",
+    "08_physics": "physics",
 }
 
 #: The exercise ids, in course order; each is a folder ``exercises/<id>/``.

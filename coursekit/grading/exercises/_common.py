@@ -13,7 +13,8 @@ comparison; in the worker for the student's call). What a student's function ret
 ``{"__object__": type name, "attrs": {...}}`` for any other object. Comparisons here never call a method of
 a returned value.
 
-**Comparisons** (:func:`array_compare`, :func:`rotation_compare`) check the shape, then the values against a
+**Comparisons** (:func:`array_compare`, :func:`rotation_compare`, :func:`trajectory_compare` for time steps run
+along a trajectory by a driver of :mod:`coursekit.grading.drivers`) check the shape, then the values against a
 :class:`Tolerance` that the message states ("max |got − expected| = 0.5 at [1, 2] > tolerance 1e-09 +
 1e-09·|expected|"), and on failure look for a **usual mistake**: each :class:`Mistake` computes what a
 typical wrong implementation returns for the same input (degrees for radians, the reversed product, ...); if
@@ -46,6 +47,7 @@ __all__ = [
     "as_float_array_or_problem",
     "array_compare",
     "rotation_compare",
+    "trajectory_compare",
     "find_hint",
     "within",
     "case",
@@ -484,6 +486,168 @@ def rotation_compare(
         return Verdict(False, f"the rotations differ by {worst:.3g} rad ({math.degrees(worst):.3g}°){where}; "
                               f"tolerance: {tolerance}", hint=hint)
 
+    return compare
+
+
+def _read_trajectory(value: Any) -> tuple[dict | None, str]:
+    """A driver's trajectory as ``{"names", "arrays", "completed", "problem", "dt", "steps"}``, or a problem."""
+    if not isinstance(value, dict) or OBJECT_TAG in value:
+        return None, f"the driver's result is {fmt(value)[:80]}, not a trajectory"
+    names = value.get("state")
+    if not (isinstance(names, list) and len(names) == 2 and all(isinstance(n, str) for n in names)):
+        return None, "the trajectory names no state"
+    arrays = {}
+    for n in names:
+        arr, problem = as_float_array_or_problem(value.get(n), n)
+        if arr is None or arr.ndim < 1:
+            return None, problem or f"{n} is not a trajectory"
+        arrays[n] = arr
+    problem = value.get("problem", "")
+    return {"names": names, "arrays": arrays, "completed": len(arrays[names[0]]) - 1,
+            "problem": problem if isinstance(problem, str) else "", "dt": value.get("dt"),
+            "steps": value.get("steps")}, ""
+
+
+def _frames_close(a: np.ndarray, b: np.ndarray, atol: float) -> np.ndarray:
+    """Per frame (first axis): are all entries within ``atol`` (NaN only matches NaN)?"""
+    with np.errstate(invalid="ignore"):
+        ok = (np.abs(a - b) <= atol) | (np.isnan(a) & np.isnan(b))
+    return ok.reshape(len(a), -1).all(axis=1)
+
+
+def trajectory_compare(
+    driver: str,
+    mistakes: Sequence[Mistake] = (),
+    *,
+    rtol: float = 1e-9,
+    floor: float = 1e-3,
+    what: str = "the trajectory",
+) -> Callable[[Any, Any, Case], Verdict]:
+    """A comparison of the trajectories a time-step driver (``coursekit.grading.drivers``, ``driver``) makes.
+
+    Every state array (``x`` and ``v``, or ``x`` and ``x_prev``) is compared at every step, entry by entry,
+    within ``rtol`` times the trajectory's scale: the largest ``|value|`` of that array along coursekit's
+    trajectory (at least ``floor``). The message says the first step where the trajectories diverge, the
+    particle, both values and the tolerance. A usual mistake (``wrong(x, y, a, dt)``, the step function a
+    student with that mistake writes) is run through the same driver on the same system; if its trajectory
+    is what came back, its hint is given.
+    """
+
+    def tolerances(exp: dict) -> tuple[dict[str, float], str]:
+        atol, parts = {}, []
+        for n in exp["names"]:
+            arr = exp["arrays"][n]
+            scale = max(floor, float(np.nanmax(np.abs(arr))) if arr.size else 0.0)
+            atol[n] = rtol * scale
+            parts.append(f"{rtol:.0e} × {scale:.3g} for {n}")
+        return atol, ("|got − expected| ≤ " + ", ".join(parts) + " (the largest |value| along coursekit's "
+                      "trajectory) per entry, at every step")
+
+    def first_divergence(got: dict, exp: dict, atol: dict[str, float]) -> tuple[int | None, str]:
+        """The first frame where some state array is off, and that array's name (None if none)."""
+        n = min(len(got["arrays"][c]) for c in got["names"])
+        n = min(n, len(exp["arrays"][exp["names"][0]]))
+        best: tuple[int | None, str] = (None, "")
+        for c in exp["names"]:
+            close = _frames_close(got["arrays"][c][:n], exp["arrays"][c][:n], atol[c])
+            if not close.all():
+                k = int(np.argmin(close))
+                if best[0] is None or k < best[0]:
+                    best = (k, c)
+        return best
+
+    def same(a: dict, b: dict, loose: dict[str, float]) -> bool:
+        if a["names"] != b["names"] or a["completed"] != b["completed"]:
+            return False
+        for c in a["names"]:
+            x, y = a["arrays"][c], b["arrays"][c]
+            if x.shape != y.shape or not _frames_close(x, y, loose[c]).all():
+                return False
+        return True
+
+    def hint_for(got: dict, exp: dict, case: Case, loose: dict[str, float]) -> str:
+        try:
+            args, kwargs = decode_case(case)
+            from ..drivers import get_driver
+
+            run = get_driver(driver)
+        except Exception:  # a case the decoder cannot read has no hints
+            return ""
+        for m in mistakes:
+            try:
+                if m.applies is not None and not m.applies(args, kwargs):
+                    continue
+                with np.errstate(all="ignore"):
+                    wrong, _ = _read_trajectory(to_plain(run(m.wrong, *decode(args), **decode(kwargs))))
+            except Exception:
+                continue
+            if wrong is None or same(wrong, exp, loose):  # this mistake would not show on this system
+                continue
+            if same(got, wrong, loose):
+                return m.hint
+        return ""
+
+    def compare(got: Any, expected: Any, case: Case) -> Verdict:
+        exp, problem = _read_trajectory(expected)
+        if exp is None:  # pragma: no cover - coursekit's own trajectory
+            return Verdict(False, f"the expected trajectory could not be read: {problem}")
+        g, problem = _read_trajectory(got)
+        if g is None:
+            return Verdict(False, problem)
+        atol, tol_text = tolerances(exp)
+        steps, dt = exp["completed"], float(exp["dt"])
+        for c in exp["names"]:
+            if c not in g["arrays"] or g["arrays"][c].shape[1:] != exp["arrays"][c].shape[1:]:
+                shape = g["arrays"][c].shape[1:] if c in g["arrays"] else None
+                return Verdict(False, f"{what}: {c} has shape {shape} per step, expected "
+                                      f"{exp['arrays'][c].shape[1:]}; tolerance: {tol_text}")
+        k, c = first_divergence(g, exp, atol)
+        loose = {n: max(atol[n], 1e-7 * atol[n] / rtol) for n in atol}
+        if k is None and g["completed"] >= steps:
+            worst = ", ".join(f"max |Δ{n}| = {float(np.max(np.abs(g['arrays'][n][: steps + 1] - exp['arrays'][n]))):.2g}"
+                              for n in exp["names"])
+            count = f"all {steps} steps match" if steps != 1 else "the step matches"
+            return Verdict(True, f"{count} ({worst}); tolerance: {tol_text}")
+        if k is None:  # every step it made matches, then it stopped
+            done = g["completed"]
+            why = g["problem"] or f"stopped after {done} steps"
+            before = f"; the {done} step{'s' if done != 1 else ''} before match" if done else ""
+            return Verdict(False, f"{why}{before}; tolerance: {tol_text}",
+                           hint="a step returns the pair of new arrays, each of the shape of x")
+        gv, ev = g["arrays"][c][k], exp["arrays"][c][k]
+        with np.errstate(invalid="ignore"):
+            err = np.abs(gv - ev)
+            excess = np.where(np.isnan(err), np.inf, err - atol[c])
+        idx = np.unravel_index(int(np.argmax(excess)), gv.shape)
+        where = _index(idx[:-1]) if gv.ndim > 1 else ""
+        particle = f"{c}{where}" if where else c
+        got_vec, exp_vec = (gv[idx[:-1]], ev[idx[:-1]]) if gv.ndim > 1 else (gv, ev)
+        off = int((~_frames_close(g["arrays"][c][: steps + 1], exp["arrays"][c][: len(g["arrays"][c])], atol[c])).sum())
+        msg = (f"the trajectories first diverge at step {k} of {steps} (t = {k * dt:.4g}): {particle} is "
+               f"{fmt(got_vec)} instead of {fmt(exp_vec)} (|Δ| = {float(err[idx]):.3g}); {c} is off at {off} of the "
+               f"{min(len(g['arrays'][c]), steps + 1) - 1} steps compared")
+        if g["problem"]:
+            msg += f"; then {g['problem']}"
+        hint = hint_for(g, exp, case, loose)
+        if not hint and k > 1:
+            hint = (f"the first {k - 1} step{'s' if k > 2 else ''} match: look for a term that was 0 at the start "
+                    "(a velocity, an acceleration), or something kept from an earlier call")
+        if not hint and np.isnan(gv).any():
+            hint = "NaN in the state: a division by zero (0/0) somewhere?"
+        return Verdict(False, f"{msg}; tolerance: {tol_text}", hint=hint)
+
+    def describe(value: Any, case: Case) -> str:
+        t, problem = _read_trajectory(value)
+        if t is None:
+            return problem
+        last = t["completed"]
+        first = t["names"][0]  # the positions; the step where they part is in the message
+        text = (f"{last} step{'s' if last != 1 else ''} of dt = {float(t['dt']):g}, ending at {first} = "
+                f"{fmt(t['arrays'][first][-1], max_entries=9)}")
+        return text + (f" ({t['problem']})" if t["problem"] else "")
+
+    compare.describe_expected = describe  # type: ignore[attr-defined]
+    compare.describe_got = describe  # type: ignore[attr-defined]
     return compare
 
 
