@@ -252,6 +252,149 @@ def bench_notebooks(repeats: int) -> list[Result]:
                  f"{len(notebooks)} empty notebooks", peer, "<= 60 s wall", ours <= 60.0)]
 
 
+# ---------------------------------------------------------------------------------------- physics
+def _loop_cloth_steps(cloth, steps: int, dt: float) -> list[list[float]]:
+    """The Verlet step of coursekit.physics.Cloth, written as plain Python loops over springs and particles."""
+    n = cloth.n_points
+    x = cloth.x.tolist()
+    x_prev = (cloth.x - dt * cloth.v + 0.5 * dt * dt * cloth.accelerations()).tolist()
+    springs = cloth.springs.tolist()
+    rest, k = cloth.rest_lengths.tolist(), cloth.stiffness.tolist()
+    c, air, m = cloth.spring_damping, cloth.damping, cloth.point_mass
+    g = cloth.gravity.tolist()
+    pinned = set(cloth.pinned.tolist())
+    (sc, sr), ground = cloth.sphere, cloth.ground
+    sc = sc.tolist()
+    v = cloth.v.tolist()
+    for _ in range(steps):
+        F = [[0.0, 0.0, 0.0] for _ in range(n)]
+        for s, (i, j) in enumerate(springs):  # F_i += (k (l − L) + c (v_j − v_i)·u) u, F_j −= the same
+            xi, xj = x[i], x[j]
+            d0, d1, d2 = xj[0] - xi[0], xj[1] - xi[1], xj[2] - xi[2]
+            length = (d0 * d0 + d1 * d1 + d2 * d2) ** 0.5
+            if length == 0.0:
+                continue
+            u0, u1, u2 = d0 / length, d1 / length, d2 / length
+            vi, vj = v[i], v[j]
+            f = k[s] * (length - rest[s]) + c * ((vj[0] - vi[0]) * u0 + (vj[1] - vi[1]) * u1 + (vj[2] - vi[2]) * u2)
+            Fi, Fj = F[i], F[j]
+            Fi[0] += f * u0; Fi[1] += f * u1; Fi[2] += f * u2  # noqa: E702
+            Fj[0] -= f * u0; Fj[1] -= f * u1; Fj[2] -= f * u2  # noqa: E702
+        new_x, new_v = [], []
+        for p in range(n):
+            xp, xq, vp = x[p], x_prev[p], v[p]
+            if p in pinned:
+                new_x.append(list(xp)); new_v.append([0.0, 0.0, 0.0])  # noqa: E702
+                continue
+            q = [2 * xp[a] - xq[a] + dt * dt * (F[p][a] / m + g[a] - air * vp[a]) for a in range(3)]
+            w = [(q[a] - xp[a]) / dt for a in range(3)]
+            r = [q[a] - sc[a] for a in range(3)]
+            dist = (r[0] ** 2 + r[1] ** 2 + r[2] ** 2) ** 0.5
+            if dist < sr:  # out of the sphere, inward velocity removed
+                nrm = [r[a] / dist for a in range(3)]
+                q = [sc[a] + sr * nrm[a] for a in range(3)]
+                vn = sum(w[a] * nrm[a] for a in range(3))
+                if vn < 0:
+                    w = [w[a] - vn * nrm[a] for a in range(3)]
+            if ground is not None and q[1] < ground:
+                q[1] = ground
+                w[1] = max(w[1], 0.0)
+            new_x.append(q)
+            new_v.append(w)
+        x_prev = [[new_x[p][a] - dt * new_v[p][a] for a in range(3)] for p in range(n)]
+        x, v = new_x, new_v
+    return x
+
+
+def bench_cloth(n_steps: int, loop_steps: int, repeats: int) -> list[Result]:
+    from coursekit.physics import Cloth
+
+    dt, size = 0.0005, 50
+    kwargs = dict(stiffness=(100.0, 50.0, 10.0), spring_damping=0.05, damping=0.1, center=(0.0, 1.2, 0.0),
+                  sphere=((0.0, 0.6, 0.1), 0.3), ground=0.0)
+    cloth = Cloth(size, size, **kwargs)
+    cloth.step(dt, "verlet", 200)  # falling and touching the sphere: springs stretched, collisions active
+    start = (cloth.x.copy(), cloth.v.copy())
+
+    def ours():
+        cloth.reset(start[0])
+        cloth.v[:] = start[1]
+        cloth.step(dt, "verlet", n_steps)
+        assert not cloth.exploded
+
+    def loop():
+        cloth.reset(start[0])
+        cloth.v[:] = start[1]
+        return _loop_cloth_steps(cloth, loop_steps, dt)
+
+    # the loop does the same step: same positions after loop_steps
+    cloth.reset(start[0])
+    cloth.v[:] = start[1]
+    cloth.step(dt, "verlet", loop_steps)
+    expected = cloth.x.copy()
+    check = np.max(np.abs(np.array(loop()) - expected))
+    a = median_time(ours, repeats) / n_steps
+    b = median_time(loop, max(1, repeats // 3), warmup=0) / loop_steps
+    return [_row(f"cloth {size}x{size} ({cloth.n_springs} springs), one Verlet step with sphere + ground", a,
+                 f"per-spring/per-particle Python loop ({loop_steps} steps)", b, ">= 200 steps/s", 1 / a >= 200 and check < 1e-9,
+                 steps_per_s=1 / a, peer_steps_per_s=1 / b, max_difference_to_loop=float(check))]
+
+
+def _loop_particle_step(pos, vel, age, life, alive, dt, g, drag, wind, ground, rest, fric, emit):
+    """One ParticleSystem step written as a plain Python loop over particles (lists of floats)."""
+    for p in range(len(pos)):
+        if not alive[p]:
+            continue
+        age[p] += dt
+        if age[p] >= life[p]:
+            alive[p] = False
+            continue
+        x, v = pos[p], vel[p]
+        a = [g[c] + wind[c] - drag * v[c] for c in range(3)]
+        for c in range(3):
+            x[c] += dt * v[c] + 0.5 * dt * dt * a[c]
+            v[c] += dt * a[c]
+        if x[1] < ground:
+            x[1] = ground
+            if v[1] < 0:
+                v[1] = -rest * v[1]
+            v[0] *= 1 - fric
+            v[2] *= 1 - fric
+    for p in range(len(pos)):  # rebirth in the free slots
+        if not alive[p] and emit:
+            pos[p], vel[p], age[p], life[p], alive[p] = emit()
+
+
+def bench_particles(n: int, loop_n: int, repeats: int) -> list[Result]:
+    import math
+    import random
+
+    from coursekit.physics import fountain
+
+    dt = 1 / 60
+    ps = fountain(n, rate=n / 2.0, lifetime=2.0, wind=(0.3, 0.0, 0.0), rng=1)  # steady state ≈ n alive
+    for _ in range(150):
+        ps.step(dt)
+    alive_frac = ps.count / n
+    a = median_time(lambda: ps.step(dt), repeats)
+
+    rnd = random.Random(1)
+
+    def emit():
+        th, ph = math.acos(rnd.uniform(math.cos(0.2), 1.0)), rnd.uniform(0, 2 * math.pi)
+        s = 5.0 * (1 + 0.1 * rnd.uniform(-1, 1))
+        return ([0.0, 0.0, 0.0], [s * math.sin(th) * math.cos(ph), s * math.cos(th), s * math.sin(th) * math.sin(ph)],
+                0.0, 2.0 * (1 + 0.2 * rnd.uniform(-1, 1)), True)
+
+    sub = ps.positions[:loop_n].tolist(), ps.velocities[:loop_n].tolist(), ps.ages[:loop_n].tolist()
+    life, alive = ps.lifetimes[:loop_n].tolist(), ps.alive[:loop_n].tolist()
+    args = (dt, ps.gravity.tolist(), ps.drag, ps.wind.tolist(), ps.ground, ps.restitution, ps.friction, emit)
+    b = median_time(lambda: _loop_particle_step(*sub, life, alive, *args), max(1, repeats // 2)) * (n / loop_n)
+    return [_row(f"particles: fountain step, {n} slots ({alive_frac:.0%} alive)", a,
+                 f"per-particle Python loop on {loop_n}, scaled x{n // loop_n}", b, ">= 60 updates/s",
+                 1 / a >= 60, updates_per_s=1 / a, peer_updates_per_s=1 / b)]
+
+
 # ---------------------------------------------------------------------------------------- main
 CASES = {
     "quaternions": lambda q: bench_quaternions(10**5 if q else 10**6, 3 if q else 7),
@@ -261,6 +404,8 @@ CASES = {
     "import": lambda q: bench_import(3 if q else 9),
     "frames": lambda q: bench_frames(8 if q else 30),
     "notebooks": lambda q: bench_notebooks(1 if q else 3),
+    "cloth": lambda q: bench_cloth(20 if q else 200, 2 if q else 5, 3 if q else 7),
+    "particles": lambda q: bench_particles(100_000, 2_000 if q else 10_000, 3 if q else 15),
 }
 
 

@@ -100,3 +100,15 @@ def test_math_module_sources_do_not_import_the_view_layer(module):
     top_level = [ln for ln in src.splitlines() if re.match(r"^(import|from)\s", ln)]
     offenders = [ln for ln in top_level if re.search(r"\b(pyvista|vtk|ipywidgets|ipyevents|matplotlib)\b", ln)]
     assert not offenders, f"coursekit/{module}.py imports at top level: {offenders}"
+
+
+def test_start_here_links_every_lecture_notebook_and_nothing_missing():
+    import json
+
+    cells = json.loads((ROOT / "notebooks" / "00_start_here.ipynb").read_text())["cells"]
+    text = "".join("".join(c["source"]) for c in cells if c["cell_type"] == "markdown")
+    linked = set(re.findall(r"\]\(([0-9]{2}_[a-z0-9_]+\.ipynb)\)", text))
+    present = {p.name for p in (ROOT / "notebooks").glob("[0-9][0-9]_*.ipynb")} - {"00_start_here.ipynb"}
+    assert present, "no lecture notebooks found"
+    assert not present - linked, f"notebooks not linked from 00_start_here: {sorted(present - linked)}"
+    assert not linked - present, f"00_start_here links notebooks that do not exist: {sorted(linked - present)}"

@@ -1,0 +1,1005 @@
+"""Physical modeling (lecture: "Physical modeling": particle systems for smoke and water, spring–mass cloth).
+
+The lecture's two examples of physical models are *particle systems* (smoke, clouds, water) and *spring–mass
+arrays* (cloth). Both are ordinary differential equations for particle positions ``x`` and velocities ``v``::
+
+    dx/dt = v,        dv/dt = a = F(x, v) / m          (Newton: F = m a)
+
+solved step by step with a time step ``dt``. This module gives the building blocks and two systems built from them:
+
+* :func:`spring_forces`: Hooke's law for many springs at once. With ``d = x_j − x_i``, ``l = |d|``, ``u = d / l``
+  and rest length ``L``, spring ``(i, j)`` of stiffness ``k`` adds ``F_i += k (l − L) u`` and ``F_j −= k (l − L) u``
+  (a stretched spring pulls its ends together), and a damper ``c`` adds ``F_i += c ((v_j − v_i)·u) u``,
+  ``F_j −=`` the same (damping only along the spring).
+* Three integrators, one step each (``a`` evaluated at the current state):
+
+  - :func:`explicit_euler_step`:      ``x' = x + dt v``,   ``v' = v + dt a``  (gains energy: it explodes);
+  - :func:`semi_implicit_euler_step`: ``v' = v + dt a``,   ``x' = x + dt v'`` (symplectic: bounded energy);
+  - :func:`verlet_step`:              ``x' = 2 x − x_prev + dt² a``         (position Verlet, second order).
+
+* Energies: :func:`spring_energy` ``½ k (l − L)²``, :func:`kinetic_energy` ``½ m |v|²``,
+  :func:`gravitational_energy` ``m g h``, and :func:`verlet_velocity` ``v ≈ (x' − x_prev) / (2 dt)``.
+* :class:`ParticleSystem` (emitters, lifetimes, gravity, drag, wind, ground bounce) with :func:`fountain` and
+  :func:`smoke` presets, and :class:`Cloth`, a spring–mass grid with structural, shear and bend springs, pins,
+  a sphere and the ground.
+
+Conventions (``docs/conventions.md``): points are the last axis, shape ``(..., n, 3)``; **y is up** (as the
+views' default camera), so gravity is ``(0, −9.81, 0)`` m/s² and the ground is the plane ``y = ground``.
+SI units throughout (metres, seconds, kilograms, newtons). Everything is float64 numpy, vectorized over
+particles and springs (and over leading batch axes where a function says so).
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any, Callable, Literal
+
+import numpy as np
+
+from ._checks import as_float_array, broadcast_shapes, check_scalar, check_vectors, shape_str
+
+__all__ = [
+    "GRAVITY",
+    "UP",
+    "spring_forces",
+    "explicit_euler_step",
+    "semi_implicit_euler_step",
+    "verlet_step",
+    "INTEGRATORS",
+    "spring_lengths",
+    "spring_energy",
+    "kinetic_energy",
+    "gravitational_energy",
+    "verlet_velocity",
+    "check_springs",
+    "Emitter",
+    "ParticleSystem",
+    "fountain",
+    "smoke",
+    "grid_springs",
+    "grid_triangles",
+    "pin_indices",
+    "Cloth",
+]
+
+#: Gravity in m/s², y up: ``g = (0, −9.81, 0)``.
+GRAVITY = (0.0, -9.81, 0.0)
+#: The up direction of every system here (the views' default camera up).
+UP = (0.0, 1.0, 0.0)
+
+#: The integrator names :class:`Cloth` accepts per step.
+INTEGRATORS = ("explicit_euler", "semi_implicit_euler", "verlet")
+
+
+# --------------------------------------------------------------------------------------------------
+# argument checks
+
+
+def _positions(x: Any, name: str) -> np.ndarray:
+    """Particle positions ``(..., n, 3)``."""
+    arr = check_vectors(x, name)
+    if arr.ndim < 2:
+        raise ValueError(
+            f"{name} must have shape (..., n, 3) (n particle positions), got shape {shape_str(arr.shape)}"
+        )
+    return arr
+
+
+def check_springs(springs: Any, n_particles: int, name: str = "springs") -> np.ndarray:
+    """Spring index pairs ``(m, 2)`` as an int64 array; every index must be in ``[0, n_particles)``.
+
+    A spring joining a particle to itself is an error too (it has no direction).
+    """
+    if isinstance(springs, (str, bytes)) or springs is None:
+        raise TypeError(f"{name} must be an (m, 2) array of integer particle indices, got {type(springs).__name__}")
+    try:
+        arr = np.asarray(springs)
+    except (ValueError, TypeError) as exc:
+        raise ValueError(f"{name} must be a rectangular (m, 2) array of integers: {exc}") from None
+    if arr.size == 0 and arr.ndim == 1:  # [] : no springs
+        arr = arr.reshape(0, 2)
+    if arr.dtype == bool or arr.dtype.kind not in "iu":
+        if arr.size and arr.dtype.kind != "f":
+            raise TypeError(f"{name} must hold integer particle indices, got dtype {arr.dtype}")
+        if arr.size and not (np.isfinite(arr).all() and (arr == np.round(arr)).all()):
+            raise TypeError(f"{name} must hold integer particle indices, got non-integer values (dtype {arr.dtype})")
+    if arr.ndim != 2 or arr.shape[1] != 2:
+        raise ValueError(
+            f"{name} must have shape (m, 2) (one (i, j) index pair per spring), got shape {shape_str(arr.shape)}"
+        )
+    arr = arr.astype(np.int64, copy=False)
+    if arr.size:
+        lo, hi = int(arr.min()), int(arr.max())
+        if lo < 0 or hi >= n_particles:
+            bad = int(((arr < 0) | (arr >= n_particles)).any(axis=1).sum())
+            raise ValueError(
+                f"{name} has {bad} spring(s) with an index outside [0, {n_particles}) "
+                f"(there are {n_particles} particles; indices found from {lo} to {hi})"
+            )
+        same = arr[:, 0] == arr[:, 1]
+        if same.any():
+            raise ValueError(
+                f"{name} has {int(same.sum())} spring(s) joining a particle to itself (i == j), e.g. spring "
+                f"{int(np.flatnonzero(same)[0])}"
+            )
+    return arr
+
+
+def _per_spring(value: Any, name: str, m: int, *, allow_zero: bool = True) -> np.ndarray | float:
+    """A scalar or an ``(m,)`` array of non-negative finite numbers."""
+    arr = as_float_array(value, name)
+    if arr.ndim == 0:
+        if arr < 0 or (not allow_zero and arr == 0):
+            raise ValueError(f"{name} must be {'non-negative' if allow_zero else 'positive'}, got {float(arr):g}")
+        return float(arr)
+    if arr.shape != (m,):
+        raise ValueError(
+            f"{name} must be a single number or have shape ({m},) (one value per spring), "
+            f"got shape {shape_str(arr.shape)}"
+        )
+    if arr.size and (arr.min() < 0 or (not allow_zero and arr.min() == 0)):
+        raise ValueError(
+            f"{name} must be {'non-negative' if allow_zero else 'positive'}: "
+            f"{int((arr < 0).sum() if allow_zero else (arr <= 0).sum())} value(s) are not"
+        )
+    return arr
+
+
+def _rest_lengths(rest_lengths: Any, m: int) -> np.ndarray:
+    arr = as_float_array(rest_lengths, "rest_lengths")
+    if arr.ndim == 0:  # one rest length for all springs is convenient and unambiguous
+        arr = np.full(m, float(arr))
+    if arr.shape != (m,):
+        raise ValueError(
+            f"rest_lengths must have shape ({m},) (one rest length L per spring), got shape {shape_str(arr.shape)}"
+        )
+    if arr.size and arr.min() < 0:
+        raise ValueError(f"rest_lengths must be non-negative: {int((arr < 0).sum())} value(s) are negative")
+    return arr
+
+
+def _dt(dt: Any) -> float:
+    return check_scalar(dt, "dt", positive=True)
+
+
+# --------------------------------------------------------------------------------------------------
+# forces
+
+
+def _lengths(x: np.ndarray, i: np.ndarray, j: np.ndarray) -> np.ndarray:
+    """Spring lengths ``l = |x_j − x_i|``, shape ``(..., m)``."""
+    d = np.take(x, j, axis=-2) - np.take(x, i, axis=-2)
+    return np.sqrt(np.einsum("...k,...k->...", d, d))
+
+
+def _spring_forces_kernel(x: np.ndarray, i: np.ndarray, j: np.ndarray, rest: np.ndarray, k: Any,
+                          v: np.ndarray | None, c: Any) -> np.ndarray:
+    """The unchecked core of :func:`spring_forces` (arrays already validated), shape ``lead + (n, 3)``.
+
+    Works component by component (x, y, z rows of length ``B n``): gathering with ``take`` and scattering with
+    ``np.bincount`` over 1-D arrays is several times faster than fancy indexing ``(m, 3)`` rows or ``np.add.at``.
+    """
+    n = x.shape[-2]
+    lead = x.shape[:-2]
+    damped = v is not None and (c.any() if isinstance(c, np.ndarray) else c != 0)
+    if damped and v.shape[:-2] != lead:  # type: ignore[union-attr]
+        lead = np.broadcast_shapes(lead, v.shape[:-2])  # type: ignore[union-attr]
+        x = np.broadcast_to(x, lead + (n, 3))
+        v = np.broadcast_to(v, lead + (n, 3))  # type: ignore[arg-type]
+    B = math.prod(lead)
+    m = len(i)
+    if m == 0 or n == 0 or B == 0:
+        return np.zeros(lead + (n, 3))
+    X = x.reshape(B, n, 3).transpose(2, 0, 1)  # (3, B, n)
+    d = X.take(j, axis=2)
+    d -= X.take(i, axis=2)  # d = x_j − x_i, (3, B, m)
+    length = np.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2])  # (B, m)
+    inv = np.divide(1.0, length, out=np.zeros_like(length), where=length > 0)  # u = 0 where l = 0: no force
+    scale = k * (length - rest)  # k (l − L), (B, m)
+    if damped:
+        V = v.reshape(B, n, 3).transpose(2, 0, 1)  # type: ignore[union-attr]
+        dv = V.take(j, axis=2)
+        dv -= V.take(i, axis=2)
+        scale += c * (dv[0] * d[0] + dv[1] * d[1] + dv[2] * d[2]) * inv  # c (v_j − v_i)·u
+    scale *= inv  # f = (scale / l) d = scale u: the force on i
+    if B == 1:
+        fi, fj = i, j
+    else:
+        base = (np.arange(B) * n)[:, None]
+        fi, fj = (base + i).ravel(), (base + j).ravel()
+    size = B * n
+    F = np.empty((size, 3))
+    for comp in range(3):
+        f = (scale * d[comp]).ravel()
+        F[:, comp] = np.bincount(fi, f, size) - np.bincount(fj, f, size)  # F_i += f, F_j −= f
+    return F.reshape(lead + (n, 3))
+
+
+def spring_forces(x: Any, springs: Any, rest_lengths: Any, stiffness: Any, *, velocities: Any = None,
+                  damping: float = 0.0) -> np.ndarray:
+    """Hooke's-law forces of many springs on their particles, shape ``(..., n, 3)``.
+
+    ``x`` ``(..., n, 3)`` are the particle positions, ``springs`` ``(m, 2)`` integer index pairs ``(i, j)``,
+    ``rest_lengths`` ``(m,)`` the rest lengths ``L`` (a single number is used for every spring), ``stiffness``
+    a scalar ``k ≥ 0`` or ``(m,)``. For each spring, with ``d = x_j − x_i``, ``l = |d|``, ``u = d / l``::
+
+        F_i += k (l − L) u          F_j −= k (l − L) u
+
+    so a stretched spring (``l > L``) pulls its ends together and a compressed one pushes them apart.
+    With ``damping`` ``c ≥ 0`` (scalar or ``(m,)``; needs ``velocities`` ``(..., n, 3)``) each spring also
+    resists the rate of change of its length, only along the spring::
+
+        F_i += c ((v_j − v_i)·u) u   F_j −= c ((v_j − v_i)·u) u
+
+    A spring of length 0 gives no force (its direction ``u`` is undefined). The forces of every spring sum to
+    zero (Newton's third law), and the spring part is ``−∇`` of :func:`spring_energy`. Leading axes of ``x``
+    (and ``velocities``) are a batch of states.
+    """
+    x = _positions(x, "x")
+    n = x.shape[-2]
+    s = check_springs(springs, n)
+    m = len(s)
+    rest = _rest_lengths(rest_lengths, m)
+    k = _per_spring(stiffness, "stiffness", m)
+    c = _per_spring(damping, "damping", m)
+    v = None
+    if velocities is not None:
+        v = _positions(velocities, "velocities")
+        if v.shape[-2] != n:
+            raise ValueError(
+                f"velocities must have one row per particle, shape (..., {n}, 3) like x, "
+                f"got shape {shape_str(v.shape)}"
+            )
+        broadcast_shapes({"x": x.shape[:-2], "velocities": v.shape[:-2]})
+    elif np.any(np.asarray(c) != 0):
+        raise ValueError("damping > 0 needs velocities (the damper acts on (v_j − v_i)·u): pass velocities=")
+    return _spring_forces_kernel(x, s[:, 0], s[:, 1], rest, k, v, c)  # type: ignore[arg-type]
+
+
+# --------------------------------------------------------------------------------------------------
+# integrators
+
+
+def _state(arrays: dict[str, Any]) -> list[np.ndarray]:
+    """Check ``(..., 3)`` arrays that must broadcast together; return them as float arrays."""
+    out = [check_vectors(a, name) for name, a in arrays.items()]
+    broadcast_shapes({name: a.shape for name, a in zip(arrays, out)})
+    return out
+
+
+def explicit_euler_step(x: Any, v: Any, a: Any, dt: float) -> tuple[np.ndarray, np.ndarray]:
+    """One explicit (forward) Euler step: ``x' = x + dt v``, ``v' = v + dt a``.
+
+    ``x``, ``v``, ``a`` (accelerations at the current state, ``F/m + g``) are ``(..., 3)`` arrays that broadcast
+    together (typically ``(n, 3)``); ``dt > 0``. Both updates use the *old* state, so on an undamped spring the
+    energy grows by the factor ``1 + (ω dt)²`` every step: explicit Euler explodes.
+    """
+    x, v, a = _state({"x": x, "v": v, "a": a})
+    dt = _dt(dt)
+    return x + dt * v, v + dt * a
+
+
+def semi_implicit_euler_step(x: Any, v: Any, a: Any, dt: float) -> tuple[np.ndarray, np.ndarray]:
+    """One semi-implicit (symplectic) Euler step: ``v' = v + dt a``, then ``x' = x + dt v'``.
+
+    The same shapes as :func:`explicit_euler_step`. Using the *new* velocity for the position makes the method
+    symplectic: on an undamped spring the energy oscillates but stays bounded (for ``ω dt < 2``).
+    """
+    x, v, a = _state({"x": x, "v": v, "a": a})
+    dt = _dt(dt)
+    v_new = v + dt * a
+    return x + dt * v_new, v_new
+
+
+def verlet_step(x: Any, x_prev: Any, a: Any, dt: float) -> tuple[np.ndarray, np.ndarray]:
+    """One position-Verlet step: ``x' = 2 x − x_prev + dt² a``; returns ``(x', x)``.
+
+    The state is two positions instead of a position and a velocity, so the call reads
+    ``x, x_prev = verlet_step(x, x_prev, a, dt)``. ``a`` is the acceleration at ``x``. Second order
+    (the error drops 4× when ``dt`` is halved), time reversible and with bounded energy on an undamped spring.
+    Start it from ``x_prev = x − dt v0`` (or the more accurate ``x − dt v0 + ½ dt² a0``); the velocity is
+    :func:`verlet_velocity`.
+    """
+    x, x_prev, a = _state({"x": x, "x_prev": x_prev, "a": a})
+    dt = _dt(dt)
+    return 2.0 * x - x_prev + (dt * dt) * a, x
+
+
+# --------------------------------------------------------------------------------------------------
+# energies
+
+
+def _masses(masses: Any, n: int, name: str = "masses") -> np.ndarray | float:
+    """A positive scalar mass or one per particle ``(n,)``."""
+    arr = as_float_array(masses, name)
+    if arr.ndim == 0:
+        if not arr > 0:
+            raise ValueError(f"{name} must be positive, got {float(arr):g}")
+        return float(arr)
+    if arr.shape != (n,):
+        raise ValueError(
+            f"{name} must be a single number or have shape ({n},) (one mass per particle), got shape "
+            f"{shape_str(arr.shape)}"
+        )
+    if arr.size and not arr.min() > 0:
+        raise ValueError(f"{name} must be positive: {int((arr <= 0).sum())} value(s) are not")
+    return arr
+
+
+def spring_lengths(x: Any, springs: Any) -> np.ndarray:
+    """Current spring lengths ``l = |x_j − x_i|``, shape ``(..., m)`` for ``x`` ``(..., n, 3)``."""
+    x = _positions(x, "x")
+    s = check_springs(springs, x.shape[-2])
+    return _lengths(x, s[:, 0], s[:, 1])
+
+
+def spring_energy(x: Any, springs: Any, rest_lengths: Any, stiffness: Any) -> np.ndarray:
+    """Elastic (potential) energy of the springs ``E = Σ ½ k (l − L)²``, shape ``(...)``.
+
+    The arguments are those of :func:`spring_forces`; its (undamped) forces are ``F = −∇E``.
+    """
+    x = _positions(x, "x")
+    s = check_springs(springs, x.shape[-2])
+    m = len(s)
+    rest = _rest_lengths(rest_lengths, m)
+    k = _per_spring(stiffness, "stiffness", m)
+    length = _lengths(x, s[:, 0], s[:, 1])
+    return 0.5 * np.sum(k * (length - rest) ** 2, axis=-1)
+
+
+def kinetic_energy(v: Any, masses: Any = 1.0) -> np.ndarray:
+    """Kinetic energy ``E = Σ ½ m |v|²`` of velocities ``v`` ``(..., n, 3)``, shape ``(...)``.
+
+    ``masses``: one number for every particle or ``(n,)``.
+    """
+    v = _positions(v, "v")
+    mass = _masses(masses, v.shape[-2])
+    return 0.5 * np.sum(mass * np.einsum("...k,...k->...", v, v), axis=-1)
+
+
+def gravitational_energy(x: Any, masses: Any = 1.0, gravity: Any = GRAVITY) -> np.ndarray:
+    """Gravitational potential energy ``E = Σ m g h = −Σ m (g · x)``, shape ``(...)``.
+
+    With the default ``g = (0, −9.81, 0)`` this is ``Σ m · 9.81 · y``: heights ``h = y`` are measured from the
+    plane ``y = 0`` (add a constant for another reference; only differences of energy matter).
+    """
+    x = _positions(x, "x")
+    mass = _masses(masses, x.shape[-2])
+    g = check_vectors(gravity, "gravity")
+    if g.shape != (3,):
+        raise ValueError(f"gravity must be one 3-vector (m/s²), got shape {shape_str(g.shape)}")
+    return -np.sum(mass * (x @ g), axis=-1)
+
+
+def verlet_velocity(x_next: Any, x_prev: Any, dt: float) -> np.ndarray:
+    """Velocity of position Verlet at the middle position: ``v ≈ (x_next − x_prev) / (2 dt)``.
+
+    Verlet keeps positions only; this central difference is second-order accurate (the one-sided
+    ``(x_next − x) / dt`` is the velocity half a step later, only first order at ``x``).
+    """
+    x_next, x_prev = _state({"x_next": x_next, "x_prev": x_prev})
+    dt = _dt(dt)
+    return (x_next - x_prev) / (2.0 * dt)
+
+
+# --------------------------------------------------------------------------------------------------
+# particle systems
+
+
+def _unit(v: Any, name: str) -> np.ndarray:
+    arr = check_vectors(v, name)
+    if arr.shape != (3,):
+        raise ValueError(f"{name} must be one 3-vector, got shape {shape_str(arr.shape)}")
+    norm = float(np.linalg.norm(arr))
+    if norm == 0:
+        raise ValueError(f"{name} must not be the zero vector (it gives a direction)")
+    return arr / norm
+
+
+def _vec3(v: Any, name: str) -> np.ndarray:
+    arr = check_vectors(v, name)
+    if arr.shape != (3,):
+        raise ValueError(f"{name} must be one 3-vector, got shape {shape_str(arr.shape)}")
+    return arr
+
+
+def _nonneg(value: Any, name: str) -> float:
+    val = check_scalar(value, name)
+    if val < 0:
+        raise ValueError(f"{name} must be non-negative, got {val:g}")
+    return val
+
+
+def _frame(direction: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Two unit vectors perpendicular to the unit ``direction`` and to each other."""
+    helper = np.array([1.0, 0.0, 0.0]) if abs(direction[0]) < 0.9 else np.array([0.0, 0.0, 1.0])
+    e1 = np.cross(direction, helper)
+    e1 /= np.linalg.norm(e1)
+    return e1, np.cross(direction, e1)
+
+
+class Emitter:
+    """Where and how particles are born: ``rate`` particles per second from a point or a disc.
+
+    ``shape="point"`` emits from ``position``; ``shape="disc"`` from uniformly random points of the disc of
+    ``radius`` around ``position`` perpendicular to ``direction``. Initial velocities point into the cone of
+    half-angle ``spread`` (radians, uniform over the spherical cap) around ``direction``, with speeds uniform in
+    ``speed ± speed_jitter``; lifetimes are uniform in ``lifetime ± lifetime_jitter`` seconds. The count is exact
+    on average: after a time ``t`` an emitter has emitted ``⌊rate · t⌋`` particles (the fraction is carried over).
+    """
+
+    def __init__(self, position: Any = (0.0, 0.0, 0.0), direction: Any = UP, *, rate: float = 1000.0,
+                 speed: float = 1.0, speed_jitter: float = 0.0, spread: float = 0.0,
+                 lifetime: float = 2.0, lifetime_jitter: float = 0.0,
+                 shape: Literal["point", "disc"] = "point", radius: float = 0.0) -> None:
+        self.position = _vec3(position, "position")
+        self.direction = _unit(direction, "direction")
+        self.rate = _nonneg(rate, "rate")
+        self.speed = _nonneg(speed, "speed")
+        self.speed_jitter = _nonneg(speed_jitter, "speed_jitter")
+        self.spread = _nonneg(spread, "spread")
+        if self.spread > np.pi:
+            raise ValueError(f"spread must be an angle in [0, π] radians, got {self.spread:g}")
+        self.lifetime = check_scalar(lifetime, "lifetime", positive=True)
+        self.lifetime_jitter = _nonneg(lifetime_jitter, "lifetime_jitter")
+        if self.lifetime_jitter >= self.lifetime:
+            raise ValueError(
+                f"lifetime_jitter must be smaller than lifetime ({self.lifetime:g} s), got {self.lifetime_jitter:g}"
+            )
+        if shape not in ("point", "disc"):
+            raise ValueError(f'shape must be "point" or "disc", got {shape!r}')
+        self.shape = shape
+        self.radius = _nonneg(radius, "radius")
+        self._carry = 0.0
+
+    def count(self, dt: float) -> int:
+        """How many particles are born during ``dt`` (advances the fractional carry)."""
+        total = self._carry + self.rate * dt
+        n = int(np.floor(total + 1e-9))
+        self._carry = total - n
+        return n
+
+    def sample(self, n: int, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """``n`` new particles: positions ``(n, 3)``, velocities ``(n, 3)``, lifetimes ``(n,)``."""
+        e1, e2 = _frame(self.direction)
+        pos = np.broadcast_to(self.position, (n, 3)).copy()
+        if self.shape == "disc" and self.radius > 0:
+            r = self.radius * np.sqrt(rng.random(n))  # uniform over the disc area
+            phi = rng.uniform(0.0, 2.0 * np.pi, n)
+            pos += (r * np.cos(phi))[:, None] * e1 + (r * np.sin(phi))[:, None] * e2
+        cos_t = rng.uniform(np.cos(self.spread), 1.0, n)  # uniform over the spherical cap
+        sin_t = np.sqrt(np.maximum(0.0, 1.0 - cos_t**2))
+        phi = rng.uniform(0.0, 2.0 * np.pi, n)
+        dirs = (cos_t[:, None] * self.direction + (sin_t * np.cos(phi))[:, None] * e1
+                + (sin_t * np.sin(phi))[:, None] * e2)
+        speed = self.speed + self.speed_jitter * rng.uniform(-1.0, 1.0, n)
+        life = self.lifetime + self.lifetime_jitter * rng.uniform(-1.0, 1.0, n)
+        return pos, dirs * np.maximum(speed, 0.0)[:, None], life
+
+
+WindField = Callable[[np.ndarray, float], Any]
+
+
+class ParticleSystem:
+    """A particle system with a fixed capacity, stored as a structure of arrays (no Python loop over particles).
+
+    Arrays of length ``capacity``: ``positions`` ``(N, 3)``, ``velocities`` ``(N, 3)``, ``ages`` and
+    ``lifetimes`` ``(N,)`` in seconds, ``sizes`` ``(N,)`` and the mask ``alive`` ``(N,)``. Every
+    :meth:`step` ``(dt)``:
+
+    1. ages grow by ``dt``; particles with ``age ≥ lifetime`` die (their slot is free again);
+    2. acceleration ``a = g + buoyancy + wind(x, t) − drag · v`` (drag linear, ``−c v`` per unit mass;
+       ``wind`` is an acceleration: a constant 3-vector or a function ``wind(positions, t)`` of all
+       ``(N, 3)`` positions and the time, returning something that broadcasts to ``(N, 3)``);
+    3. move: ``x' = x + dt v + ½ dt² a``, ``v' = v + dt a`` (exact for a constant acceleration, so a
+       gravity-only particle flies on the exact parabola ``x0 + v0 t + ½ g t²``);
+    4. ground ``y = ground`` (``None``: no ground): a particle below it is put back on it, its normal velocity
+       reflected and scaled by ``restitution`` and its tangential velocity scaled by ``1 − friction``;
+    5. every emitter gives birth to its particles (age 0) in free slots; when all slots are taken the
+       newborns are dropped and counted in ``dropped``.
+
+    Sizes grow as ``size + growth · age`` (smoke puffs spread). ``rng`` is a numpy ``Generator`` or a seed.
+    """
+
+    def __init__(self, capacity: int, emitters: Emitter | list[Emitter] | tuple[Emitter, ...] = (), *,
+                 gravity: Any = GRAVITY, buoyancy: Any = (0.0, 0.0, 0.0), drag: float = 0.0,
+                 wind: Any = (0.0, 0.0, 0.0), ground: float | None = 0.0, restitution: float = 0.5,
+                 friction: float = 0.2, size: float = 0.02, growth: float = 0.0,
+                 rng: np.random.Generator | int = 0) -> None:
+        if isinstance(capacity, bool) or not isinstance(capacity, (int, np.integer)) or capacity <= 0:
+            raise ValueError(f"capacity must be a positive integer (the most particles alive at once), got {capacity!r}")
+        if isinstance(emitters, Emitter):
+            emitters = [emitters]
+        emitters = list(emitters)
+        for k, e in enumerate(emitters):
+            if not isinstance(e, Emitter):
+                raise TypeError(f"emitters[{k}] must be an Emitter, got {type(e).__name__}")
+        self.emitters = emitters
+        if isinstance(rng, (int, np.integer)) and not isinstance(rng, bool):
+            rng = np.random.default_rng(int(rng))
+        if not isinstance(rng, np.random.Generator):
+            raise TypeError(f"rng must be a numpy Generator (np.random.default_rng(seed)) or a seed, got {type(rng).__name__}")
+        self.rng = rng
+        self.capacity = int(capacity)
+        self.gravity = _vec3(gravity, "gravity")
+        self.buoyancy = _vec3(buoyancy, "buoyancy")
+        self.drag = _nonneg(drag, "drag")
+        self.wind = wind
+        self.ground = None if ground is None else check_scalar(ground, "ground")
+        self.restitution = _nonneg(restitution, "restitution")
+        self.friction = _nonneg(friction, "friction")
+        if self.restitution > 1:
+            raise ValueError(f"restitution must be in [0, 1], got {self.restitution:g}")
+        if self.friction > 1:
+            raise ValueError(f"friction must be in [0, 1], got {self.friction:g}")
+        self.size = _nonneg(size, "size")
+        self.growth = _nonneg(growth, "growth")
+        N = self.capacity
+        self.positions = np.zeros((N, 3))
+        self.velocities = np.zeros((N, 3))
+        self.ages = np.zeros(N)
+        self.lifetimes = np.ones(N)
+        self.alive = np.zeros(N, dtype=bool)
+        self.time = 0.0
+        self.emitted = 0
+        self.dropped = 0
+        self._a: np.ndarray | None = None
+        self._tmp: np.ndarray | None = None
+
+    # -- parameters -------------------------------------------------------------------------------
+    @property
+    def wind(self) -> Any:
+        """The wind acceleration: a 3-vector or a function ``wind(positions, t)``."""
+        return self._wind
+
+    @wind.setter
+    def wind(self, value: Any) -> None:
+        self._wind = value if callable(value) else _vec3(value, "wind")
+
+    @property
+    def count(self) -> int:
+        """The number of living particles."""
+        return int(np.count_nonzero(self.alive))
+
+    @property
+    def sizes(self) -> np.ndarray:
+        """Particle sizes ``size + growth · age``, shape ``(N,)``."""
+        return self.size + self.growth * self.ages
+
+    def living(self) -> tuple[np.ndarray, np.ndarray]:
+        """Positions ``(k, 3)`` and ages ``(k,)`` of the ``k`` living particles (copies; for drawing)."""
+        idx = np.flatnonzero(self.alive)
+        return self.positions[idx], self.ages[idx]
+
+    def _wind_acceleration(self) -> np.ndarray:
+        if not callable(self._wind):
+            return self._wind
+        w = np.asarray(self._wind(self.positions, self.time), dtype=float)
+        try:
+            return np.broadcast_to(w, self.positions.shape)
+        except ValueError:
+            raise ValueError(
+                f"wind(positions, t) must return a 3-vector or an array of shape {shape_str(self.positions.shape)}, "
+                f"got shape {shape_str(w.shape)}"
+            ) from None
+
+    # -- simulation -------------------------------------------------------------------------------
+    def emit(self, n: int, emitter: Emitter | None = None) -> int:
+        """Give birth to ``n`` particles from ``emitter`` (default the first); returns how many found a slot."""
+        if emitter is None:
+            if not self.emitters:
+                raise ValueError("emit needs an emitter: this system has none (pass emitter=)")
+            emitter = self.emitters[0]
+        if n <= 0:
+            return 0
+        free = np.flatnonzero(~self.alive)[:n]
+        k = len(free)
+        self.dropped += n - k
+        if k:
+            pos, vel, life = emitter.sample(k, self.rng)
+            self.positions[free] = pos
+            self.velocities[free] = vel
+            self.lifetimes[free] = life
+            self.ages[free] = 0.0
+            self.alive[free] = True
+            self.emitted += k
+        return k
+
+    def step(self, dt: float) -> None:
+        """Advance the system by ``dt`` seconds (ageing, forces, motion, ground, emission; see the class)."""
+        dt = _dt(dt)
+        alive = self.alive
+        # 1. ageing and death
+        self.ages += dt
+        alive &= self.ages < self.lifetimes
+        # 2. forces (all slots at once: cheaper than selecting the living ones; dead slots are ignored)
+        x, v = self.positions, self.velocities
+        if self._a is None:  # scratch buffers: in-place arithmetic, no (N, 3) temporaries per step
+            self._a, self._tmp = np.empty_like(v), np.empty_like(v)
+        a, tmp = self._a, self._tmp
+        np.multiply(v, -self.drag, out=a)  # a = g + buoyancy + wind − c v
+        a += self.gravity + self.buoyancy
+        wind = self._wind_acceleration()
+        if callable(self._wind) or wind.any():
+            a += wind
+        # 3. motion, exact for constant a: x' = x + dt (v + ½ dt a), v' = v + dt a
+        np.multiply(a, 0.5 * dt, out=tmp)
+        tmp += v
+        tmp *= dt
+        x += tmp
+        a *= dt
+        v += a
+        # 4. ground
+        if self.ground is not None:
+            below = x[:, 1] < self.ground
+            if below.any():
+                idx = np.flatnonzero(below)
+                x[idx, 1] = self.ground
+                vb = v[idx]
+                vb[:, 1] = np.where(vb[:, 1] < 0, -self.restitution * vb[:, 1], vb[:, 1])
+                vb[:, 0] *= 1.0 - self.friction
+                vb[:, 2] *= 1.0 - self.friction
+                v[idx] = vb
+        self.time += dt
+        # 5. birth
+        for e in self.emitters:
+            self.emit(e.count(dt), e)
+
+    def __repr__(self) -> str:
+        return (f"ParticleSystem({self.count} alive of {self.capacity}, {len(self.emitters)} emitter(s), "
+                f"t={self.time:.4g} s)")
+
+    def reset(self) -> None:
+        """Kill every particle and rewind the clock (the generator is not re-seeded)."""
+        self.alive[:] = False
+        self.ages[:] = 0.0
+        self.time = 0.0
+        self.emitted = self.dropped = 0
+        for e in self.emitters:
+            e._carry = 0.0
+
+
+def fountain(capacity: int = 20000, *, rate: float = 3000.0, speed: float = 5.0, spread: float = 0.2,
+             gravity: Any = GRAVITY, drag: float = 0.1, wind: Any = (0.0, 0.0, 0.0), restitution: float = 0.4,
+             friction: float = 0.3, lifetime: float = 2.5, rng: np.random.Generator | int = 0) -> ParticleSystem:
+    """A water fountain: a small disc at the origin shooting up into a cone, falling back and bouncing on
+    the ground ``y = 0``. Flight time of a particle ≈ ``2 speed / 9.81`` s, height ≈ ``speed² / (2 · 9.81)`` m."""
+    emitter = Emitter((0.0, 0.0, 0.0), UP, rate=rate, speed=speed, speed_jitter=0.1 * speed, spread=spread,
+                      lifetime=lifetime, lifetime_jitter=0.2 * lifetime, shape="disc", radius=0.05)
+    return ParticleSystem(capacity, emitter, gravity=gravity, drag=drag, wind=wind, ground=0.0,
+                          restitution=restitution, friction=friction, size=0.03, rng=rng)
+
+
+def smoke(capacity: int = 20000, *, rate: float = 1500.0, buoyancy: float = 10.5, drag: float = 1.5,
+          wind: Any = (0.6, 0.0, 0.0), lifetime: float = 3.0, gravity: Any = GRAVITY,
+          rng: np.random.Generator | int = 0) -> ParticleSystem:
+    """Smoke: slow particles from a disc, lifted by buoyancy (an upward acceleration of ``buoyancy`` m/s²
+    against gravity), slowed by strong drag (so they drift at about ``(g + b + wind) / drag``), pushed by the
+    wind, and growing with age (``growth`` 0.1 m/s)."""
+    emitter = Emitter((0.0, 0.05, 0.0), UP, rate=rate, speed=0.3, speed_jitter=0.2, spread=0.6,
+                      lifetime=lifetime, lifetime_jitter=0.3 * lifetime, shape="disc", radius=0.15)
+    return ParticleSystem(capacity, emitter, gravity=gravity, buoyancy=(0.0, buoyancy, 0.0), drag=drag, wind=wind,
+                          ground=0.0, restitution=0.0, friction=0.5, size=0.03, growth=0.1, rng=rng)
+
+
+# --------------------------------------------------------------------------------------------------
+# spring–mass cloth
+
+
+def _grid_size(value: Any, name: str) -> int:
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
+        raise TypeError(f"{name} must be an integer number of grid points, got {type(value).__name__}")
+    if value < 2:
+        raise ValueError(f"{name} must be at least 2 (a cloth needs two points per side), got {value}")
+    return int(value)
+
+
+def grid_springs(nx: int, ny: int) -> dict[str, np.ndarray]:
+    """Spring index pairs of an ``nx × ny`` grid of particles, point ``(ix, iy)`` having index ``iy · nx + ix``.
+
+    Returns ``{"structural": ..., "shear": ..., "bend": ...}``, each ``(m, 2)``:
+
+    * structural: neighbours along a row or a column, ``(nx − 1) ny + nx (ny − 1)`` springs (resist stretch);
+    * shear: both diagonals of every cell, ``2 (nx − 1)(ny − 1)`` springs (resist shearing);
+    * bend: every second point along a row or a column, ``(nx − 2) ny + nx (ny − 2)`` springs (resist folding).
+
+    Built from index arrays (no Python loop over points).
+    """
+    nx, ny = _grid_size(nx, "nx"), _grid_size(ny, "ny")
+    idx = np.arange(nx * ny).reshape(ny, nx)  # idx[iy, ix]
+
+    def pairs(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        return np.stack([a.ravel(), b.ravel()], axis=1).astype(np.int64)
+
+    structural = np.concatenate([pairs(idx[:, :-1], idx[:, 1:]), pairs(idx[:-1, :], idx[1:, :])])
+    shear = np.concatenate([pairs(idx[:-1, :-1], idx[1:, 1:]), pairs(idx[:-1, 1:], idx[1:, :-1])])
+    bend = np.concatenate([pairs(idx[:, :-2], idx[:, 2:]), pairs(idx[:-2, :], idx[2:, :])])
+    return {"structural": structural, "shear": shear.reshape(-1, 2), "bend": bend.reshape(-1, 2)}
+
+
+def grid_triangles(nx: int, ny: int) -> np.ndarray:
+    """Two triangles per cell of the ``nx × ny`` grid, shape ``(2 (nx − 1)(ny − 1), 3)`` (for drawing a mesh)."""
+    nx, ny = _grid_size(nx, "nx"), _grid_size(ny, "ny")
+    idx = np.arange(nx * ny).reshape(ny, nx)
+    a, b, c, d = idx[:-1, :-1].ravel(), idx[:-1, 1:].ravel(), idx[1:, 1:].ravel(), idx[1:, :-1].ravel()
+    return np.concatenate([np.stack([a, b, c], 1), np.stack([a, c, d], 1)]).astype(np.int64)
+
+
+def pin_indices(nx: int, ny: int, which: Literal["top_corners", "top_edge", "corners"] = "top_corners") -> np.ndarray:
+    """Indices of the points to pin on an ``nx × ny`` grid; the "top" edge is row ``iy = 0``.
+
+    ``"top_corners"``: ``(0, nx − 1)``; ``"top_edge"``: the whole row 0; ``"corners"``: all four corners.
+    """
+    nx, ny = _grid_size(nx, "nx"), _grid_size(ny, "ny")
+    if which == "top_corners":
+        return np.array([0, nx - 1])
+    if which == "top_edge":
+        return np.arange(nx)
+    if which == "corners":
+        return np.array([0, nx - 1, (ny - 1) * nx, ny * nx - 1])
+    raise ValueError(f'which must be "top_corners", "top_edge" or "corners", got {which!r}')
+
+
+class Cloth:
+    """A spring–mass cloth: an ``nx × ny`` grid of particles joined by structural, shear and bend springs.
+
+    Geometry: the grid spans ``size = (width, depth)`` metres around ``center``; ``plane="xz"`` lays it flat
+    (horizontal, row ``iy = 0`` at the back, ``z`` growing with ``iy``), ``plane="xy"`` hangs it like a curtain (row 0
+    on top, ``y`` falling with ``iy``). Point ``(ix, iy)`` has index ``iy · nx + ix`` (see :func:`grid_springs`);
+    rest lengths are the initial distances, so the cloth starts relaxed.
+
+    Forces on particle ``p`` of mass ``m = mass / (nx ny)``: the springs (:func:`spring_forces` with stiffness
+    ``stiffness = (k_structural, k_shear, k_bend)`` and ``spring_damping`` along each spring), gravity ``m g`` and
+    air damping ``−damping · m · v`` (linear). So ``a = F_springs / m + g − damping · v``.
+
+    Constraints after each step: ``pinned`` points (indices, or ``"top_corners"``/``"top_edge"``/``"corners"``,
+    see :func:`pin_indices`) stay where they are; a ``sphere=(center, radius)`` pushes points inside it out to its
+    surface and removes their inward normal velocity; the ``ground`` plane ``y = ground`` does the same (with
+    tangential velocity scaled by ``1 − friction`` on contact).
+
+    :meth:`step` ``(dt, method)`` uses one of :data:`INTEGRATORS`, built on :func:`explicit_euler_step`,
+    :func:`semi_implicit_euler_step` and :func:`verlet_step`. Verlet keeps ``x_prev``; its velocity, needed for
+    damping, collisions and the kinetic energy, is the backward difference ``(x − x_prev) / dt``. (With that velocity
+    the Verlet recurrence produces the same positions as semi-implicit Euler; only the start differs, ``x_prev =
+    x − dt v + ½ dt² a``, which makes Verlet second order.) When the state stops being finite or leaves the box
+    ``|x| ≤ explode_limit``, the cloth is marked :attr:`exploded` and further steps do nothing, instead of
+    filling everything with NaN or raising from deep inside numpy.
+
+    The defaults (1 m, 1 kg, ``k = (100, 50, 10)`` N/m, ``spring_damping = 0.05``) are those of the notebook: at
+    20 × 20, semi-implicit Euler and Verlet are stable up to ``dt ≈ 3 ms`` (``ω_max dt < 2``), explicit Euler only
+    below about ``c / k = 0.5 ms``.
+    """
+
+    def __init__(self, nx: int = 20, ny: int = 20, *, size: Any = 1.0, center: Any = (0.0, 1.0, 0.0),
+                 plane: Literal["xz", "xy"] = "xz", mass: float = 1.0, stiffness: Any = (100.0, 50.0, 10.0),
+                 spring_damping: float = 0.05, damping: float = 0.1, gravity: Any = GRAVITY,
+                 pinned: Any = "top_corners", sphere: Any = None, ground: float | None = None,
+                 friction: float = 0.0, explode_limit: float = 1e4) -> None:
+        self.nx, self.ny = _grid_size(nx, "nx"), _grid_size(ny, "ny")
+        n = self.nx * self.ny
+        sz = as_float_array(size, "size")
+        if sz.ndim == 0:
+            sz = np.array([float(sz), float(sz)])
+        if sz.shape != (2,) or not (sz > 0).all():
+            raise ValueError(f"size must be a positive number or (width, depth), got {np.asarray(size).tolist()!r}")
+        c = _vec3(center, "center")
+        u = np.linspace(-0.5, 0.5, self.nx) * sz[0]
+        w = np.linspace(-0.5, 0.5, self.ny) * sz[1]
+        U, W = np.meshgrid(u, w)  # (ny, nx)
+        if plane == "xz":
+            pts = np.stack([U, np.zeros_like(U), W], axis=-1)
+        elif plane == "xy":
+            pts = np.stack([U, -W, np.zeros_like(U)], axis=-1)
+        else:
+            raise ValueError(f'plane must be "xz" (horizontal) or "xy" (hanging), got {plane!r}')
+        self.rest_positions = pts.reshape(n, 3) + c
+        groups = grid_springs(self.nx, self.ny)
+        self.spring_groups = {name: len(s) for name, s in groups.items()}
+        self.springs = np.concatenate(list(groups.values()))
+        k = as_float_array(stiffness, "stiffness")
+        if k.ndim == 0:
+            k = np.full(3, float(k))
+        if k.shape != (3,) or (k < 0).any():
+            raise ValueError(
+                "stiffness must be a non-negative number or (k_structural, k_shear, k_bend), got "
+                f"{np.asarray(stiffness).tolist()!r}"
+            )
+        self.stiffness = np.repeat(k, [len(s) for s in groups.values()])
+        i, j = self.springs[:, 0], self.springs[:, 1]
+        self.rest_lengths = np.linalg.norm(self.rest_positions[j] - self.rest_positions[i], axis=-1)
+        self.mass = check_scalar(mass, "mass", positive=True)
+        self.point_mass = self.mass / n
+        self.spring_damping = _nonneg(spring_damping, "spring_damping")
+        self.damping = _nonneg(damping, "damping")
+        self.gravity = _vec3(gravity, "gravity")
+        self.sphere = None
+        if sphere is not None:
+            try:
+                sc, sr = sphere
+            except (TypeError, ValueError):
+                raise ValueError("sphere must be (center, radius)") from None
+            self.sphere = (_vec3(sc, "sphere center"), check_scalar(sr, "sphere radius", positive=True))
+        self.ground = None if ground is None else check_scalar(ground, "ground")
+        self.friction = _nonneg(friction, "friction")
+        if self.friction > 1:
+            raise ValueError(f"friction must be in [0, 1], got {self.friction:g}")
+        self.explode_limit = check_scalar(explode_limit, "explode_limit", positive=True)
+        if isinstance(pinned, str):
+            pins = pin_indices(self.nx, self.ny, pinned)  # type: ignore[arg-type]
+        elif pinned is None:
+            pins = np.zeros(0, dtype=np.int64)
+        else:
+            pins = np.asarray(pinned)
+            if pins.dtype == bool or pins.dtype.kind not in "iu" or pins.ndim != 1:
+                if not (pins.size == 0 and pins.ndim == 1):
+                    raise ValueError("pinned must be a 1-D array of integer point indices (or a name like 'top_corners')")
+            pins = pins.astype(np.int64)
+            if pins.size and (pins.min() < 0 or pins.max() >= n):
+                raise ValueError(f"pinned has indices outside [0, {n}) (the cloth has {n} points)")
+        self.pinned = np.unique(pins)
+        self._free = np.ones(n, dtype=bool)
+        self._free[self.pinned] = False
+        # spring forces: one bincount per step with a precomputed flat index (F_i += f, F_j −= f)
+        self._i, self._j = i, j
+        self.reset()
+
+    def __repr__(self) -> str:
+        state = f", exploded at step {self.exploded_at}" if self.exploded else ""
+        return f"Cloth({self.nx}x{self.ny}, {self.n_springs} springs, {len(self.pinned)} pinned, t={self.time:.4g} s{state})"
+
+    # -- state --------------------------------------------------------------------------------------
+    @property
+    def n_points(self) -> int:
+        return self.nx * self.ny
+
+    @property
+    def n_springs(self) -> int:
+        return len(self.springs)
+
+    def reset(self, positions: Any = None) -> None:
+        """Back to rest (or to ``positions`` ``(n, 3)``) with zero velocity; clears :attr:`exploded`."""
+        if positions is None:
+            self.x = self.rest_positions.copy()
+        else:
+            x = check_vectors(positions, "positions")
+            if x.shape != (self.n_points, 3):
+                raise ValueError(f"positions must have shape ({self.n_points}, 3), got {shape_str(x.shape)}")
+            self.x = x.copy()
+        self.pin_positions = self.x[self.pinned].copy()
+        self.v = np.zeros_like(self.x)
+        self.x_prev: np.ndarray | None = None  # Verlet's previous position, valid after a Verlet step
+        self._prev_dt: float | None = None
+        self.time = 0.0
+        self.steps = 0
+        self.exploded = False
+        self.exploded_at: int | None = None
+
+    def accelerations(self, x: np.ndarray | None = None, v: np.ndarray | None = None) -> np.ndarray:
+        """``a = F_springs / m + g − damping · v`` at ``(x, v)`` (default the current state); 0 at pinned points."""
+        x = self.x if x is None else x
+        v = self.v if v is None else v
+        F = _spring_forces_kernel(x, self._i, self._j, self.rest_lengths, self.stiffness,
+                                  v if self.spring_damping else None, self.spring_damping)
+        a = F * (1.0 / self.point_mass) + self.gravity
+        if self.damping:
+            a -= self.damping * v
+        a[self.pinned] = 0.0
+        return a
+
+    def energy(self) -> dict[str, float]:
+        """``{"spring", "kinetic", "gravity", "total"}`` in joules (gravity measured from ``y = 0``)."""
+        if self.exploded:
+            return {"spring": np.nan, "kinetic": np.nan, "gravity": np.nan, "total": np.nan}
+        length = _lengths(self.x, self._i, self._j)
+        es = float(0.5 * np.sum(self.stiffness * (length - self.rest_lengths) ** 2))
+        ek = float(0.5 * self.point_mass * np.sum(self.v * self.v))
+        eg = float(-self.point_mass * np.sum(self.x @ self.gravity))
+        return {"spring": es, "kinetic": ek, "gravity": eg, "total": es + ek + eg}
+
+    def total_energy(self) -> float:
+        """Spring + kinetic + gravitational energy (NaN once exploded)."""
+        return self.energy()["total"]
+
+    # -- stepping -----------------------------------------------------------------------------------
+    def step(self, dt: float, method: str = "verlet", steps: int = 1) -> bool:
+        """Advance ``steps`` steps of ``dt`` with ``method`` (one of :data:`INTEGRATORS`); returns
+        ``not exploded``."""
+        dt = _dt(dt)
+        if method not in INTEGRATORS:
+            raise ValueError(f"method must be one of {', '.join(INTEGRATORS)}, got {method!r}")
+        if isinstance(steps, bool) or not isinstance(steps, (int, np.integer)) or steps < 0:
+            raise ValueError(f"steps must be a non-negative integer, got {steps!r}")
+        with np.errstate(all="ignore"):  # an exploding integrator overflows: detected below, not raised
+            for _ in range(int(steps)):
+                if self.exploded:
+                    break
+                self._step(dt, method)
+        return not self.exploded
+
+    def _step(self, dt: float, method: str) -> None:
+        x, v = self.x, self.v
+        a = self.accelerations()
+        if method == "explicit_euler":
+            x_new, v_new = explicit_euler_step(x, v, a, dt)
+        elif method == "semi_implicit_euler":
+            x_new, v_new = semi_implicit_euler_step(x, v, a, dt)
+        else:
+            if self.x_prev is None or self._prev_dt != dt:  # (re)start Verlet from the velocity
+                self.x_prev = x - dt * v + (0.5 * dt * dt) * a
+            x_new, _ = verlet_step(x, self.x_prev, a, dt)
+            v_new = (x_new - x) * (1.0 / dt)
+        x_new[self.pinned] = self.pin_positions
+        v_new[self.pinned] = 0.0
+        self._collide(x_new, v_new)
+        self.x, self.v = x_new, v_new
+        self.time += dt
+        self.steps += 1
+        if method == "verlet":
+            self.x_prev = x_new - dt * v_new  # = the old x, except where a constraint changed the velocity
+            self._prev_dt = dt
+        else:
+            self.x_prev, self._prev_dt = None, None
+        bad = not np.isfinite(x_new).all() or not np.isfinite(v_new).all()
+        if bad or np.abs(x_new).max() > self.explode_limit:
+            self.exploded = True
+            self.exploded_at = self.steps
+
+    def _collide(self, x: np.ndarray, v: np.ndarray) -> None:
+        """Push points out of the sphere and above the ground; remove the inward normal velocity (in place)."""
+        if self.sphere is not None:
+            c, r = self.sphere
+            d = x - c
+            dist = np.sqrt(np.einsum("ij,ij->i", d, d))
+            inside = dist < r
+            inside &= self._free
+            if inside.any():
+                idx = np.flatnonzero(inside)
+                dist_in = dist[idx]
+                normal = np.where(dist_in[:, None] > 0, d[idx] / np.where(dist_in > 0, dist_in, 1.0)[:, None],
+                                  np.array(UP))
+                x[idx] = c + r * normal
+                vn = np.einsum("ij,ij->i", v[idx], normal)
+                v[idx] -= np.minimum(vn, 0.0)[:, None] * normal
+                if self.friction:
+                    vt = v[idx] - np.einsum("ij,ij->i", v[idx], normal)[:, None] * normal
+                    v[idx] -= self.friction * vt
+        if self.ground is not None:
+            below = x[:, 1] < self.ground
+            below &= self._free
+            if below.any():
+                idx = np.flatnonzero(below)
+                x[idx, 1] = self.ground
+                v[idx, 1] = np.maximum(v[idx, 1], 0.0)
+                if self.friction:
+                    v[idx, 0] *= 1.0 - self.friction
+                    v[idx, 2] *= 1.0 - self.friction
+
+    def simulate(self, dt: float, steps: int, method: str = "verlet", *,
+                 every: int = 1) -> tuple[np.ndarray, np.ndarray]:
+        """Run ``steps`` steps from the current state; the positions of every ``every``-th state and the energy of
+        every state (the start included).
+
+        Returns positions ``(steps // every + 1, n, 3)`` and total energies ``(steps + 1,)``, for a notebook to
+        cache, scrub and plot. After an explosion the positions stay at the last state recorded before it (which is
+        finite and within ``explode_limit``) and the energies are NaN.
+        """
+        dt = _dt(dt)
+        for name, value, lo in (("steps", steps, 0), ("every", every, 1)):
+            if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < lo:
+                raise ValueError(f"{name} must be an integer >= {lo}, got {value!r}")
+        if method not in INTEGRATORS:
+            raise ValueError(f"method must be one of {', '.join(INTEGRATORS)}, got {method!r}")
+        steps, every = int(steps), int(every)
+        frames = np.empty((steps // every + 1, self.n_points, 3))
+        energies = np.full(steps + 1, np.nan)
+        frames[0] = self.x
+        energies[0] = self.total_energy()
+        for s in range(1, steps + 1):
+            if not self.exploded:
+                self.step(dt, method)
+            if not self.exploded:
+                energies[s] = self.total_energy()
+            if s % every == 0:
+                r = s // every
+                frames[r] = frames[r - 1] if self.exploded else self.x
+        return frames, energies
