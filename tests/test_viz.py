@@ -935,3 +935,13 @@ def test_lines_draw_segments_and_take_any_count(view):
     view.frame()
     with pytest.raises(ValueError, match=r"segments must have shape \(n, 2, 3\)"):
         lines.update(np.zeros((3, 3)), scalars=np.zeros(3))
+
+
+def test_points_and_lines_can_start_empty_with_scalars(view):
+    pts = view.add(Points(np.zeros((0, 3)), scalars=np.zeros(0), clim=(0, 1)))
+    lines = view.add(Lines(np.zeros((0, 2, 3)), scalars=np.zeros(0), clim=(0, 1)))
+    view.frame()
+    pts.update([[0, 0, 0], [1, 0, 0]], scalars=[0.2, 0.8])
+    lines.update([[[0, 0, 0], [0, 1, 0]]], scalars=[0.5])
+    assert frame_problems(view.frame()) == []
+    assert pts.n == 2 and lines.n == 1

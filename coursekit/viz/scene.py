@@ -923,8 +923,8 @@ class Points(Piece):
                 self.mesh.point_data["value"][:] = s
         else:
             new = pv.PolyData(P.copy()) if len(P) else pv.PolyData()
-            if self.has_scalars and len(P):
-                new.point_data["value"] = s
+            if self.has_scalars:
+                new.point_data["value"] = s  # also when empty: the actor colours by "value"
             self.mesh.shallow_copy(new)  # same object: the actor keeps it
             self.n = len(P)
         if _render:
@@ -992,6 +992,8 @@ class Lines(Piece):
                     new.cell_data["value"] = s
             else:
                 new = pv.PolyData()
+                if self.has_scalars:
+                    new.cell_data["value"] = np.zeros(0)  # the actor colours by "value"
             self.mesh.shallow_copy(new)
             self.n = n
         if _render:
