@@ -66,14 +66,16 @@ def check_finite(arr: np.ndarray, name: str) -> None:
         raise ValueError(f"{name} must be finite, but it has {' and '.join(parts)} value(s)")
 
 
-def check_scalar(x: Any, name: str, *, positive: bool = False) -> float:
-    """A single finite number as a Python float; with ``positive`` it must be ``> 0``."""
+def check_scalar(x: Any, name: str, *, positive: bool = False, nonnegative: bool = False) -> float:
+    """A single finite number as a Python float; with ``positive`` it must be ``> 0``, with ``nonnegative`` ``≥ 0``."""
     arr = as_float_array(x, name)
     if arr.ndim != 0:
         raise ValueError(f"{name} must be a single number, got an array of shape {shape_str(arr.shape)}")
     value = float(arr)
     if positive and not value > 0:
         raise ValueError(f"{name} must be positive, got {value:g}")
+    if nonnegative and value < 0:
+        raise ValueError(f"{name} must be non-negative, got {value:g}")
     return value
 
 

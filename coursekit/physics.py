@@ -403,13 +403,6 @@ def _vec3(v: Any, name: str) -> np.ndarray:
     return arr
 
 
-def _nonneg(value: Any, name: str) -> float:
-    val = check_scalar(value, name)
-    if val < 0:
-        raise ValueError(f"{name} must be non-negative, got {val:g}")
-    return val
-
-
 def _frame(direction: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Two unit vectors perpendicular to the unit ``direction`` and to each other."""
     helper = np.array([1.0, 0.0, 0.0]) if abs(direction[0]) < 0.9 else np.array([0.0, 0.0, 1.0])
@@ -434,14 +427,14 @@ class Emitter:
                  shape: Literal["point", "disc"] = "point", radius: float = 0.0) -> None:
         self.position = _vec3(position, "position")
         self.direction = _unit(direction, "direction")
-        self.rate = _nonneg(rate, "rate")
-        self.speed = _nonneg(speed, "speed")
-        self.speed_jitter = _nonneg(speed_jitter, "speed_jitter")
-        self.spread = _nonneg(spread, "spread")
+        self.rate = check_scalar(rate, "rate", nonnegative=True)
+        self.speed = check_scalar(speed, "speed", nonnegative=True)
+        self.speed_jitter = check_scalar(speed_jitter, "speed_jitter", nonnegative=True)
+        self.spread = check_scalar(spread, "spread", nonnegative=True)
         if self.spread > np.pi:
             raise ValueError(f"spread must be an angle in [0, π] radians, got {self.spread:g}")
         self.lifetime = check_scalar(lifetime, "lifetime", positive=True)
-        self.lifetime_jitter = _nonneg(lifetime_jitter, "lifetime_jitter")
+        self.lifetime_jitter = check_scalar(lifetime_jitter, "lifetime_jitter", nonnegative=True)
         if self.lifetime_jitter >= self.lifetime:
             raise ValueError(
                 f"lifetime_jitter must be smaller than lifetime ({self.lifetime:g} s), got {self.lifetime_jitter:g}"
@@ -449,7 +442,7 @@ class Emitter:
         if shape not in ("point", "disc"):
             raise ValueError(f'shape must be "point" or "disc", got {shape!r}')
         self.shape = shape
-        self.radius = _nonneg(radius, "radius")
+        self.radius = check_scalar(radius, "radius", nonnegative=True)
         self._carry = 0.0
 
     def count(self, dt: float) -> int:
@@ -523,17 +516,17 @@ class ParticleSystem:
         self.capacity = int(capacity)
         self.gravity = _vec3(gravity, "gravity")
         self.buoyancy = _vec3(buoyancy, "buoyancy")
-        self.drag = _nonneg(drag, "drag")
+        self.drag = check_scalar(drag, "drag", nonnegative=True)
         self.wind = wind
         self.ground = None if ground is None else check_scalar(ground, "ground")
-        self.restitution = _nonneg(restitution, "restitution")
-        self.friction = _nonneg(friction, "friction")
+        self.restitution = check_scalar(restitution, "restitution", nonnegative=True)
+        self.friction = check_scalar(friction, "friction", nonnegative=True)
         if self.restitution > 1:
             raise ValueError(f"restitution must be in [0, 1], got {self.restitution:g}")
         if self.friction > 1:
             raise ValueError(f"friction must be in [0, 1], got {self.friction:g}")
-        self.size = _nonneg(size, "size")
-        self.growth = _nonneg(growth, "growth")
+        self.size = check_scalar(size, "size", nonnegative=True)
+        self.growth = check_scalar(growth, "growth", nonnegative=True)
         N = self.capacity
         self.positions = np.zeros((N, 3))
         self.velocities = np.zeros((N, 3))
@@ -809,8 +802,8 @@ class Cloth:
         self.rest_lengths = np.linalg.norm(self.rest_positions[j] - self.rest_positions[i], axis=-1)
         self.mass = check_scalar(mass, "mass", positive=True)
         self.point_mass = self.mass / n
-        self.spring_damping = _nonneg(spring_damping, "spring_damping")
-        self.damping = _nonneg(damping, "damping")
+        self.spring_damping = check_scalar(spring_damping, "spring_damping", nonnegative=True)
+        self.damping = check_scalar(damping, "damping", nonnegative=True)
         self.gravity = _vec3(gravity, "gravity")
         self.sphere = None
         if sphere is not None:
@@ -820,7 +813,7 @@ class Cloth:
                 raise ValueError("sphere must be (center, radius)") from None
             self.sphere = (_vec3(sc, "sphere center"), check_scalar(sr, "sphere radius", positive=True))
         self.ground = None if ground is None else check_scalar(ground, "ground")
-        self.friction = _nonneg(friction, "friction")
+        self.friction = check_scalar(friction, "friction", nonnegative=True)
         if self.friction > 1:
             raise ValueError(f"friction must be in [0, 1], got {self.friction:g}")
         self.explode_limit = check_scalar(explode_limit, "explode_limit", positive=True)

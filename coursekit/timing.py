@@ -84,13 +84,6 @@ def _clock(clock: Any) -> Clock:
     return clock
 
 
-def _nonnegative(x: Any, name: str) -> float:
-    v = check_scalar(x, name)
-    if v < 0:
-        raise ValueError(f"{name} must be >= 0, got {v:g}")
-    return v
-
-
 def _read(clock: Clock) -> float:
     value = clock()
     try:
@@ -115,8 +108,8 @@ class FakeClock:
 
     def __init__(self, start: float = 0.0, *, read_cost: float = 1e-6, oversleep: float = 0.0) -> None:
         self._ns = int(round(check_scalar(start, "start") * 1e9))
-        self._read_ns = int(round(_nonnegative(read_cost, "read_cost") * 1e9))
-        self._over_ns = int(round(_nonnegative(oversleep, "oversleep") * 1e9))
+        self._read_ns = int(round(check_scalar(read_cost, "read_cost", nonnegative=True) * 1e9))
+        self._over_ns = int(round(check_scalar(oversleep, "oversleep", nonnegative=True) * 1e9))
         self.reads = 0
         self.sleeps = 0
 
@@ -133,12 +126,12 @@ class FakeClock:
 
     def advance(self, seconds: float) -> None:
         """Let ``seconds`` (``≥ 0``) pass: the work of an update or a render."""
-        self._ns += int(round(_nonnegative(seconds, "seconds") * 1e9))
+        self._ns += int(round(check_scalar(seconds, "seconds", nonnegative=True) * 1e9))
 
     def sleep(self, seconds: float) -> None:
         """Sleep: advance by ``seconds`` (``≥ 0``) plus ``oversleep``."""
         self.sleeps += 1
-        self._ns += int(round(_nonnegative(seconds, "seconds") * 1e9)) + self._over_ns
+        self._ns += int(round(check_scalar(seconds, "seconds", nonnegative=True) * 1e9)) + self._over_ns
 
     def __repr__(self) -> str:
         return f"FakeClock(now={self.now:.9g}, reads={self.reads}, sleeps={self.sleeps})"
@@ -161,7 +154,7 @@ class WaitResult:
 
 
 def _check_wait(previous_time: Any, time_step_duration: Any) -> tuple[float, float]:
-    return check_scalar(previous_time, "previous_time"), _nonnegative(time_step_duration, "time_step_duration")
+    return check_scalar(previous_time, "previous_time"), check_scalar(time_step_duration, "time_step_duration", nonnegative=True)
 
 
 def busy_wait(previous_time: float, time_step_duration: float, *, clock: Clock | None = None) -> WaitResult:
@@ -226,7 +219,7 @@ class IdleCallback:
         if wait not in ("busy", "sleep"):
             raise ValueError(f"wait must be 'busy' or 'sleep', got {wait!r}")
         self.update = update
-        self.time_step_duration = _nonnegative(time_step_duration, "time_step_duration")
+        self.time_step_duration = check_scalar(time_step_duration, "time_step_duration", nonnegative=True)
         self.clock = _clock(clock)
         self.wait = wait
         self.sleep = sleep
@@ -257,7 +250,7 @@ def idle_loop_frame_times(time_step_duration: float, render_times: Any, update_t
     increment per frame) slows down. ``render_times`` and ``update_times`` (seconds, ``≥ 0``) broadcast; the
     result has their broadcast shape.
     """
-    step = _nonnegative(time_step_duration, "time_step_duration")
+    step = check_scalar(time_step_duration, "time_step_duration", nonnegative=True)
     r = as_float_array(render_times, "render_times")
     u = as_float_array(update_times, "update_times")
     if np.any(r < 0):
@@ -281,7 +274,7 @@ def frame_schedule(fps: float, duration: float, *, jitter: float = 0.0,
     """
     f = check_scalar(fps, "fps", positive=True)
     d = check_scalar(duration, "duration", positive=True)
-    j = _nonnegative(jitter, "jitter")
+    j = check_scalar(jitter, "jitter", nonnegative=True)
     if j >= 1:
         raise ValueError(f"jitter must be below 1 (a frame time cannot be negative), got {j:g}")
     n = max(1, math.ceil(d * f - 1e-9))
@@ -313,7 +306,7 @@ def _check_cap(max_steps_per_frame: Any) -> int | None:
 
 
 def _check_accumulator(accumulator: Any, dt: float) -> float:
-    acc = _nonnegative(accumulator, "accumulator")
+    acc = check_scalar(accumulator, "accumulator", nonnegative=True)
     if acc >= dt:
         raise ValueError(f"accumulator must be in [0, dt) (a leftover of less than one step), got {acc:g} with dt = {dt:g}")
     return acc
@@ -395,7 +388,7 @@ class FixedTimestep:
 
     def advance(self, frame_time: float, update: Callable[[float, float], Any] | None = None) -> FrameStep:
         """Feed one frame's real elapsed time (seconds, ``≥ 0``); run ``update(t, dt)`` per step; return a :class:`FrameStep`."""
-        ft = _nonnegative(frame_time, "frame_time")
+        ft = check_scalar(frame_time, "frame_time", nonnegative=True)
         if update is not None and not callable(update):
             raise TypeError(f"update must be a callable update(t, dt) (or None), got {type(update).__name__}")
         self._elapsed += ft
@@ -577,7 +570,7 @@ def follow_through(u: Any, damping: float = 5.0, frequency: float = 2.0) -> np.n
     (:func:`coursekit.splines.smoothstep`) makes ``f(1) = 1`` and ``f'(1) = 0`` exactly, ``f(0) = 0``,
     ``f'(0) = 0``. ``u`` clipped to ``[0, 1]``.
     """
-    g = _nonnegative(damping, "damping")
+    g = check_scalar(damping, "damping", nonnegative=True)
     fr = check_scalar(frequency, "frequency", positive=True)
     w = 2.0 * np.pi * fr
     x = _check_u(u)

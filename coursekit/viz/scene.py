@@ -566,6 +566,26 @@ class Trajectory(Piece):
         return f"Trajectory({len(self.points)} points)"
 
 
+def _scalar_style(s: np.ndarray, cmap: str, clim: Sequence[float] | None, scalar_bar: bool | str) -> dict[str, Any]:
+    """``add_mesh`` keywords that colour by the array ``"value"``, over ``clim`` (default: the range of ``s``).
+
+    The range is then kept fixed, so colours do not jump while a slider moves; ``scalar_bar`` True or a title
+    shows a colour bar at the right edge.
+    """
+    if clim is None:
+        lo, hi = (float(s.min()), float(s.max())) if s.size else (0.0, 1.0)
+    else:
+        lo, hi = map(float, clim)
+    if not hi > lo:
+        hi = lo + 1.0
+    kw: dict[str, Any] = dict(scalars="value", cmap=cmap, clim=(lo, hi), show_scalar_bar=bool(scalar_bar))
+    if scalar_bar:
+        title = scalar_bar if isinstance(scalar_bar, str) else "value"
+        kw["scalar_bar_args"] = dict(title=title, color="black", vertical=True, position_x=0.89, position_y=0.2,
+                                     height=0.6, width=0.05, title_font_size=12, label_font_size=11, fmt="%.2f")
+    return kw
+
+
 class Mesh(Piece):
     """A triangle mesh with optional per-vertex scalars (e.g. a skinning weight heat map) and a colour bar.
 
@@ -590,16 +610,8 @@ class Mesh(Piece):
         if self.has_scalars:
             s = self._scalars(scalars)
             self.mesh.point_data["value"] = s
-            lo, hi = (float(s.min()), float(s.max())) if clim is None else tuple(map(float, clim))
-            if not hi > lo:
-                hi = lo + 1.0
-            self.clim = (lo, hi)
-            self._kwargs.update(scalars="value", cmap=cmap, clim=self.clim, show_scalar_bar=bool(scalar_bar))
-            if scalar_bar:
-                title = scalar_bar if isinstance(scalar_bar, str) else "value"
-                self._kwargs["scalar_bar_args"] = dict(title=title, color="black", vertical=True,
-                                                       position_x=0.89, position_y=0.2, height=0.6, width=0.05,
-                                                       title_font_size=12, label_font_size=11, fmt="%.2f")
+            self._kwargs.update(_scalar_style(s, cmap, clim, scalar_bar))
+            self.clim = self._kwargs["clim"]
         else:
             self._kwargs.update(color=_rgb(color, "color"))
 
@@ -881,20 +893,8 @@ class Points(Piece):
                                             style="points")
         P = np.zeros((0, 3)) if points is None else points
         if self.has_scalars:
-            s = as_float_array(scalars, "scalars")
-            if clim is None:
-                lo, hi = (float(s.min()), float(s.max())) if s.size else (0.0, 1.0)
-            else:
-                lo, hi = map(float, clim)
-            if not hi > lo:
-                hi = lo + 1.0
-            self.clim = (lo, hi)
-            self._kwargs.update(scalars="value", cmap=cmap, clim=self.clim, show_scalar_bar=bool(scalar_bar))
-            if scalar_bar:
-                title = scalar_bar if isinstance(scalar_bar, str) else "value"
-                self._kwargs["scalar_bar_args"] = dict(title=title, color="black", vertical=True,
-                                                       position_x=0.89, position_y=0.2, height=0.6, width=0.05,
-                                                       title_font_size=12, label_font_size=11, fmt="%.2f")
+            self._kwargs.update(_scalar_style(as_float_array(scalars, "scalars"), cmap, clim, scalar_bar))
+            self.clim = self._kwargs["clim"]
         else:
             self._kwargs["color"] = _rgb(color, "color")
         self.update(P, scalars, _render=False)
@@ -949,12 +949,8 @@ class Lines(Piece):
         self.n = 0
         self._kwargs: dict[str, Any] = dict(line_width=float(line_width), lighting=False)
         if self.has_scalars:
-            s = as_float_array(scalars, "scalars")
-            lo, hi = ((float(s.min()), float(s.max())) if s.size else (0.0, 1.0)) if clim is None else map(float, clim)
-            if not hi > lo:
-                hi = lo + 1.0
-            self.clim = (lo, hi)
-            self._kwargs.update(scalars="value", cmap=cmap, clim=self.clim, show_scalar_bar=False)
+            self._kwargs.update(_scalar_style(as_float_array(scalars, "scalars"), cmap, clim, False))
+            self.clim = self._kwargs["clim"]
         else:
             self._kwargs["color"] = _rgb(color, "color")
         self.update(np.zeros((0, 2, 3)) if segments is None else segments, scalars, _render=False)
