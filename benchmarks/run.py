@@ -191,19 +191,26 @@ def bench_ik(n_targets: int, repeats: int) -> list[Result]:
 
 # ---------------------------------------------------------------------------------------- import
 def bench_import(repeats: int) -> list[Result]:
+    import os
+
+    # Bytecode caches as a user has them (pip writes them; an editable install writes them on first import):
+    # with PYTHONDONTWRITEBYTECODE set, every run would compile the modules again.
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+
     def run(code):
+        subprocess.run([sys.executable, "-c", code], check=True, cwd=ROOT, env=env)  # warm-up: writes the caches
         samples = []
         for _ in range(repeats):
             t0 = time.perf_counter()
-            subprocess.run([sys.executable, "-c", code], check=True, cwd=ROOT)
+            subprocess.run([sys.executable, "-c", code], check=True, cwd=ROOT, env=env)
             samples.append(time.perf_counter() - t0)
         return statistics.median(samples)
 
     baseline = run("pass")
     numpy_t = run("import numpy")
-    ours = run("import coursekit, coursekit.rotations, coursekit.quaternions, coursekit.skeleton, "
-               "coursekit.ik, coursekit.splines, coursekit.skinning, coursekit.morph, coursekit.arcball, "
-               "coursekit.matrix_stack")
+    from coursekit import _MODULES  # every math module, the ones added later too
+
+    ours = run("import coursekit" + "".join(f", coursekit.{m}" for m in _MODULES))
     return [_row("import coursekit + all math modules (process wall time)", ours, "import numpy", numpy_t,
                  "< 0.3 s", ours < 0.3, interpreter_start_s=baseline)]
 
