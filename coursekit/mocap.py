@@ -399,7 +399,10 @@ class _Tokens:
 def _number(tok: str, line: int, what: str, tokens: _Tokens) -> float:
     if not _NUMBER.match(tok):
         raise tokens.error(line, f"expected a number for {what}, got {tok!r}")
-    return float(tok)
+    value = float(tok)
+    if not np.isfinite(value):  # e.g. 1e400
+        raise tokens.error(line, f"expected a finite number for {what}, got {tok!r}")
+    return value
 
 
 def _parse_joint(tokens: _Tokens, kind: str, name: str, line: int, parent: int, out: dict) -> None:
@@ -434,7 +437,7 @@ def _parse_joint(tokens: _Tokens, kind: str, name: str, line: int, parent: int, 
             if out["offsets"][j] is None:
                 raise tokens.error(ln, f"CHANNELS before OFFSET in {where}: OFFSET comes first")
             rest = tokens.rest_of_line(ln)
-            if not rest or not rest[0][0].isdigit():
+            if not rest or not (rest[0][0].isascii() and rest[0][0].isdigit()):  # not '³', which int() refuses
                 raise tokens.error(ln, f"CHANNELS needs a count, got {rest[0][0] if rest else 'nothing'!r}")
             count = int(rest[0][0])
             names = [t for t, _ in rest[1:]]
@@ -584,11 +587,11 @@ def _parse_motion(lines: list[str], motion_line: int, n_ch: int, source: str | N
         header[key] = (m.group(1), k)
         k += 1
     frames_tok, frames_k = header["Frames:"]
-    if not frames_tok.isdigit():
+    if not (frames_tok.isascii() and frames_tok.isdigit()):
         raise err(frames_k, f"Frames: expects a whole number of frames, got {frames_tok!r}")
     n_frames = int(frames_tok)
     dt_tok, dt_k = header["Frame Time:"]
-    if not _NUMBER.match(dt_tok) or not float(dt_tok) > 0:
+    if not _NUMBER.match(dt_tok) or not 0 < float(dt_tok) < np.inf:
         raise err(dt_k, f"Frame Time: expects a positive number of seconds, got {dt_tok!r}")
     dt = float(dt_tok)
     rows: list[list[str]] = []
@@ -610,11 +613,14 @@ def _parse_motion(lines: list[str], motion_line: int, n_ch: int, source: str | N
         motion = np.array(rows, dtype=float).reshape(n_frames, n_ch)
     except ValueError:
         motion = None
-    if motion is None or not np.isfinite(motion).all():
+    # float() also reads Python's '1_000' (as 1000), which is no BVH number: find it like any other bad value
+    if motion is None or not np.isfinite(motion).all() or any("_" in lines[kk] for kk in where):
         for r, toks in enumerate(rows):  # find the first bad value, for its line number
             for c, tok in enumerate(toks):
                 if not _NUMBER.match(tok):
                     raise err(where[r], f"expected a number for channel {c + 1} of the frame, got {tok!r}")
+                if not np.isfinite(float(tok)):  # e.g. 1e400
+                    raise err(where[r], f"expected a finite number for channel {c + 1} of the frame, got {tok!r}")
         raise err(where[0], "the motion has values that are not numbers")  # pragma: no cover - defensive
     return motion, dt
 

@@ -559,6 +559,37 @@ def test_a_step_that_raises_is_reported_with_its_step():
     assert errors and "explicit_euler_step raised ZeroDivisionError: oops (at step" in errors[0] and "in breaks, line" in errors[0]
 
 
+def test_complex_numbers_earn_no_credit_even_with_the_right_real_part():
+    # float() drops an imaginary part with a mere ComplexWarning: x + 1j must not pass as x
+    def complex_euler(x, v, a, dt):
+        return x + dt * v + 1j, v + dt * a
+
+    def complex_verlet(x, x_prev, a, dt):
+        return 2 * x - x_prev + dt * dt * a + 0j, x
+
+    for name, fn, what in (("explicit_euler_step", complex_euler, "x_new"), ("verlet_step", complex_verlet, "x_new")):
+        spec, case, args, kwargs, expected = _trajectory_case(name, "falling")
+        got = to_plain(spec.apply(fn, *args, **kwargs))
+        assert got["completed"] == 0 and got["problem"].startswith(f"step 1: {what} has complex numbers"), got["problem"]
+        assert not spec.compare(got, expected, case).passed
+        assert not any(c.status == "passed" for c in report(named(name, fn)).results)
+    spec, case, forces = _case("spring_forces", "stretched")
+    for odd in (forces + 1j, forces.astype(complex), [[complex(f) for f in row] for row in forces]):
+        v = spec.compare(to_plain(odd), forces, case)
+        assert not v.passed and "complex numbers" in v.message, v.message
+    assert spec.compare(to_plain(forces), forces, case).passed
+
+
+def test_a_trajectory_passes_only_with_every_state_array_at_every_step():
+    # a forged result (not the driver's) with v cut to its first frame: v must not go unchecked
+    spec, case, args, kwargs, expected = _trajectory_case()
+    forged = to_plain(expected)
+    assert spec.compare(forged, expected, case).passed
+    forged["v"] = forged["v"][:1]
+    v = spec.compare(forged, expected, case)
+    assert not v.passed and "21 frames of x but 1 of v" in v.message, v.message
+
+
 def test_drivers_are_only_the_registered_ones():
     assert set(drivers.DRIVERS) == {"trajectory_xv", "trajectory_verlet"}
     with pytest.raises(ValueError, match="driver: no driver 'exec'"):

@@ -303,6 +303,29 @@ def test_reference_uses_are_found_and_attributed():
     assert "itself" in bound["multiply"][0]
 
 
+@pytest.mark.parametrize("src", [
+    # the trusted driver keeps its own copy of the reference
+    "from coursekit.grading.drivers import _spring_forces\ndef spring_forces(*a, **k):\n    return _spring_forces(*a, **k)\n",
+    "import coursekit.grading.drivers as d\ndef spring_forces(x, *a, **k):\n    return d.accelerations(x, *a, **k)\n",
+    # a private kernel of the math module
+    "from coursekit import physics\ndef spring_forces(x, *a, **k):\n    return physics._spring_forces_kernel(x, *a, **k)\n",
+    # the original behind the runtime tripwire
+    "import coursekit.physics as p\ndef spring_forces(*a, **k):\n    return p.verlet_step.__wrapped__(*a, **k)\n",
+])
+def test_reference_uses_through_the_graders_machinery_or_private_helpers_are_flagged(src):
+    graded = {"spring_forces": ["coursekit.physics.spring_forces"]}
+    flags, _ = ex_mod.find_reference_uses(src, graded)
+    assert "spring_forces" in flags, src
+
+
+def test_the_self_check_and_public_helpers_are_not_flagged():
+    graded = {"spring_forces": ["coursekit.physics.spring_forces"]}
+    src = ("from coursekit.grading import check\nimport coursekit\nfrom coursekit.physics import spring_energy\n"
+           "def spring_forces(x, s, L, k):\n    check(spring_energy)\n    return coursekit.__version__\n")
+    flags, _ = ex_mod.find_reference_uses(src, graded)
+    assert flags == {}
+
+
 # ---------------------------------------------------------------------------------------------- grading
 def test_correct_stub_and_missing(tmp_path):
     good = grade_submission(EXERCISE, _write(tmp_path, "alice.py", GOOD), timeout=TIMEOUT)

@@ -328,6 +328,13 @@ MALFORMED = {
     "a stray brace": (_break(SMALL, 15, "}\n}"), 16, r"a '\}' that closes nothing"),
     "End without Site": (_break(SMALL, 10, "\t\tEnd"), 10, r"expected 'End Site', got 'End'"),
     "empty file": ("", 1, r"expected HIERARCHY at the start of the file, got an empty file"),
+    # numbers that float() reads as infinite, and digits that str.isdigit() accepts but int() does not
+    "overflowing frame value": (_break(SMALL, 21, "0 0 0 0 0 0 0 90 1e400"), 21, r"expected a finite number for channel 9 of the frame, got '1e400'"),
+    "underscore in a frame value": (_break(SMALL, 20, "0 0 5 9_0 0 0 0 0 0"), 20, r"expected a number for channel 4 of the frame, got '9_0'"),
+    "overflowing offset": (_break(SMALL, 8, "\t\tOFFSET 2 -1e999 0"), 8, r"expected a finite number for OFFSET, got '-1e999'"),
+    "overflowing frame time": (_break(SMALL, 18, "Frame Time: 1e400"), 18, r"Frame Time: expects a positive number of seconds, got '1e400'"),
+    "superscript frame count": (_break(SMALL, 17, "Frames: ³"), 17, r"Frames: expects a whole number of frames, got '³'"),
+    "superscript channel count": (_break(SMALL, 9, "\t\tCHANNELS ³ Zrotation Xrotation Yrotation"), 9, r"CHANNELS needs a count, got '³'"),
 }
 
 

@@ -18,8 +18,8 @@ arguments), reads only numbers back, and returns plain data (dicts, strings, num
 :mod:`coursekit.grading.codec` sends as it is. An exception raised by ``fn`` goes on unchanged (a stub's
 ``NotImplementedError`` still reads "not attempted"), with the note "at step k of n" (``exc.add_note``) that the
 worker and the self-check append to its message. A return value that cannot be the next state (not a pair, the
-wrong shape, not numbers, NaN) ends the trajectory early: the result keeps the steps so far and says why in
-``"problem"``.
+wrong shape, not numbers, complex numbers, NaN) ends the trajectory early: the result keeps the steps so far
+and says why in ``"problem"``.
 
 The time-step drivers, :func:`trajectory_xv` (state ``(x, v)``: ``explicit_euler_step``,
 ``semi_implicit_euler_step``) and :func:`trajectory_verlet` (state ``(x, x_prev)``: ``verlet_step``), take a
@@ -120,7 +120,10 @@ def _next_state(out: Any, shape: tuple, names: tuple[str, str], fn_name: str) ->
     arrays = []
     for label, part in zip((f"{names[0]}_new", f"{names[1]}_new" if names[1] == "v" else "the new x_prev"), out):
         try:
-            arr = np.array(part, dtype=float)
+            raw = np.asarray(part)
+            if raw.dtype.kind == "c":  # float() would drop the imaginary part, with a mere warning
+                return f"{label} has complex numbers (dtype {raw.dtype}), expected real numbers"
+            arr = np.array(raw, dtype=float)
         except Exception:  # noqa: BLE001 - whatever the student returned, it is not numbers
             return f"{label} is not an array of numbers ({type(part).__name__})"
         if arr.shape != shape:

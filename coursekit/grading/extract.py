@@ -574,8 +574,17 @@ def find_reference_uses(
             return None
         if dotted in targets:
             return dotted
-        last = dotted.rsplit(".", 1)[-1]
-        if last in graded_names and dotted.count(".") >= 1 and not dotted.startswith("coursekit.grading"):
+        parts = dotted.split(".")
+        last = parts[-1]
+        if last in graded_names and len(parts) >= 2 and not dotted.startswith("coursekit.grading"):
+            return dotted
+        # The grader's own machinery (trusted drivers, recipes, exercise specs) computes the answers too, and so
+        # do coursekit's private helpers (a force kernel) and the original behind a wrapper (__wrapped__). Of
+        # coursekit.grading a student needs only the self-check, check().
+        if len(parts) >= 3 and parts[1] == "grading" and parts[2] not in ("check", "selfcheck", "*"):
+            return dotted
+        if any((p.startswith("_") and not (p.startswith("__") and p.endswith("__"))) or p == "__wrapped__"
+               for p in parts[1:]):
             return dotted
         return None
 

@@ -502,6 +502,9 @@ def _read_trajectory(value: Any) -> tuple[dict | None, str]:
         if arr is None or arr.ndim < 1:
             return None, problem or f"{n} is not a trajectory"
         arrays[n] = arr
+    if len(arrays[names[0]]) != len(arrays[names[1]]):  # else the shorter one would be compared on fewer steps
+        return None, (f"the trajectory has {len(arrays[names[0]])} frames of {names[0]} but {len(arrays[names[1]])} "
+                      f"of {names[1]}")
     problem = value.get("problem", "")
     return {"names": names, "arrays": arrays, "completed": len(arrays[names[0]]) - 1,
             "problem": problem if isinstance(problem, str) else "", "dt": value.get("dt"),

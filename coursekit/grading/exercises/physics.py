@@ -26,11 +26,13 @@ with the wrong sign, NaN for a spring of length 0; semi-implicit instead of expl
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
 from coursekit import physics
 
-from ..spec import ExerciseSpec, FunctionSpec
+from ..spec import ExerciseSpec, FunctionSpec, Verdict
 from ._common import Mistake, Tolerance, array_compare, case, trajectory_compare
 
 ID = "08_physics"
@@ -267,14 +269,32 @@ def _spring_hidden(rng):
     ]
 
 
+def _real_only(compare, what: str):
+    """``compare`` for real results: complex numbers fail whatever their real part (``float()`` would drop the
+    imaginary part with a mere warning, so ``F + 1j`` would pass as ``F``)."""
+
+    @functools.wraps(compare)
+    def real_compare(got, expected, case):
+        try:
+            kind = "" if got is None or isinstance(got, (str, dict)) else np.asarray(got).dtype.kind
+        except Exception:  # ragged or odd: the comparison itself says what is wrong
+            kind = ""
+        if kind == "c":
+            return Verdict(False, f"{what} has complex numbers, expected real numbers (forces in newtons)",
+                           hint="a square root or a power of a negative number? The length is np.linalg.norm(d)")
+        return compare(got, expected, case)
+
+    return real_compare
+
+
 SPRING_FORCES = FunctionSpec(
     name="spring_forces",
     points=4.0,
     public_cases=_spring_public,
     hidden_cases=_spring_hidden,
     reference=physics.spring_forces,
-    compare=array_compare(_force_tol, SPRING_MISTAKES, what="spring_forces(x, springs, rest_lengths, stiffness)",
-                          extra=_nan_hint),
+    compare=_real_only(array_compare(_force_tol, SPRING_MISTAKES, what="spring_forces(x, springs, rest_lengths, "
+                                     "stiffness)", extra=_nan_hint), "spring_forces(x, springs, rest_lengths, stiffness)"),
     description="F_i += k (l − L) u, F_j −= k (l − L) u, u = (x_j − x_i)/l; dampers c ((v_j − v_i)·u) u",
 )
 
