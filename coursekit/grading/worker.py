@@ -271,6 +271,7 @@ def _install_tripwires(targets: list[str], state: dict) -> None:
                         _send({"event": "reference_call", "function": state.get("function"), "target": dotted})
                 return orig(*args, **kwargs)
 
+            del wrapper.__wrapped__  # the original must not be one attribute away from the submission
             return wrapper
 
         w = make()
