@@ -103,6 +103,13 @@ def check_springs(springs: Any, n_particles: int, name: str = "springs") -> np.n
             raise TypeError(f"{name} must hold integer particle indices, got dtype {arr.dtype}")
         if arr.size and not (np.isfinite(arr).all() and (arr == np.round(arr)).all()):
             raise TypeError(f"{name} must hold integer particle indices, got non-integer values (dtype {arr.dtype})")
+        if arr.size and arr.ndim == 2 and arr.shape[1] == 2 and (arr.min() < 0 or arr.max() >= n_particles):
+            # range-checked before the cast to int64, which would turn an index like 1e30 into garbage
+            bad = int(((arr < 0) | (arr >= n_particles)).any(axis=1).sum())
+            raise ValueError(
+                f"{name} has {bad} spring(s) with an index outside [0, {n_particles}) "
+                f"(there are {n_particles} particles; indices found from {arr.min():g} to {arr.max():g})"
+            )
     if arr.ndim != 2 or arr.shape[1] != 2:
         raise ValueError(
             f"{name} must have shape (m, 2) (one (i, j) index pair per spring), got shape {shape_str(arr.shape)}"
@@ -583,6 +590,10 @@ class ParticleSystem:
             if not self.emitters:
                 raise ValueError("emit needs an emitter: this system has none (pass emitter=)")
             emitter = self.emitters[0]
+        elif not isinstance(emitter, Emitter):
+            raise TypeError(f"emitter must be an Emitter (or None for the first one), got {type(emitter).__name__}")
+        if isinstance(n, bool) or not isinstance(n, (int, np.integer)):
+            raise TypeError(f"n must be an integer number of particles, got {type(n).__name__}")
         if n <= 0:
             return 0
         free = np.flatnonzero(~self.alive)[:n]
@@ -754,9 +765,10 @@ class Cloth:
     :func:`semi_implicit_euler_step` and :func:`verlet_step`. Verlet keeps ``x_prev``; its velocity, needed for
     damping, collisions and the kinetic energy, is the backward difference ``(x − x_prev) / dt``. (With that velocity
     the Verlet recurrence produces the same positions as semi-implicit Euler; only the start differs, ``x_prev =
-    x − dt v + ½ dt² a``, which makes Verlet second order.) When the state stops being finite or leaves the box
-    ``|x| ≤ explode_limit``, the cloth is marked :attr:`exploded` and further steps do nothing, instead of
-    filling everything with NaN or raising from deep inside numpy.
+    x − dt v + ½ dt² a``, which makes Verlet second order as long as no force depends on the velocity; with
+    ``damping`` or ``spring_damping`` the backward-difference velocity makes both first order.) When the state
+    stops being finite or leaves the box ``|x| ≤ explode_limit``, the cloth is marked :attr:`exploded` and further
+    steps do nothing, instead of filling everything with NaN or raising from deep inside numpy.
 
     The defaults (1 m, 1 kg, ``k = (100, 50, 10)`` N/m, ``spring_damping = 0.05``) are those of the notebook: at
     20 × 20, semi-implicit Euler and Verlet are stable up to ``dt ≈ 3 ms`` (``ω_max dt < 2``), explicit Euler only

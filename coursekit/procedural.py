@@ -276,6 +276,14 @@ def bounce_schedule(height: float = 1.0, restitution: float = 0.7, *, gravity: f
 def _flight_state(sched: BounceSchedule, tt: np.ndarray):
     """Flight index, bottom height and vertical velocity at ``tt`` (already clipped to ``≥ 0``)."""
     g = sched.gravity
+    if not sched.complete and tt.size and float(tt.max()) >= sched.impact_times[-1]:
+        # the list was cut by max_flights (a cut at ``until`` ends after every t): the ball has not come to rest
+        # there, and showing it lying on the ground would be wrong (with restitution 1 it bounces forever)
+        raise ValueError(
+            f"t must be below {sched.impact_times[-1]:.6g} s for restitution {sched.restitution:g}: the "
+            f"{sched.impact_times.size} flights of bounce_schedule (its max_flights) end there, got t up to "
+            f"{float(tt.max()):.6g} s"
+        )
     k = np.searchsorted(sched.impact_times, tt, side="right")  # flight k: impact_times[k-1] <= t < impact_times[k]
     after_last = k >= sched.impact_times.size
     kk = np.minimum(k, sched.impact_times.size - 1)
@@ -300,7 +308,8 @@ def bounce_height(t: Any, height: float = 1.0, restitution: float = 0.7, *,
         y(t) = h − g t² / 2,            v_y(t) = −g t                  (the fall, k = 0)
 
     ``y ≥ 0`` always; before ``t = 0`` the ball is held at ``height``, after it comes to rest it lies on the
-    ground (``y = v_y = 0``).
+    ground (``y = v_y = 0``). A ``t`` beyond the 100 000 flights :func:`bounce_schedule` lists (restitution 1,
+    or very close to it, after a day or so) is a ``ValueError``, not a ball wrongly lying still.
     """
     tt = np.maximum(as_float_array(t, "t"), 0.0)
     sched = bounce_schedule(height, restitution, gravity=gravity, until=float(tt.max()) if tt.size else 0.0)

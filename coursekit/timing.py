@@ -170,6 +170,11 @@ def busy_wait(previous_time: float, time_step_duration: float, *, clock: Clock |
     start = _read(clk)
     reads = 1
     now = start
+    if now - prev < step and isinstance(clk, FakeClock) and clk._read_ns == 0:
+        raise ValueError(
+            "clock is a FakeClock with read_cost 0 (or below 0.5 ns): its time never moves while the busy wait "
+            "reads it, so the wait would never end; give it a read_cost > 0 (e.g. 1e-6 s)"
+        )
     while now - prev < step:
         now = _read(clk)
         reads += 1
@@ -281,7 +286,13 @@ def frame_schedule(fps: float, duration: float, *, jitter: float = 0.0,
     if j == 0:
         return np.full(n, 1.0 / f)
     if not isinstance(rng, np.random.Generator):
-        rng = np.random.default_rng(0 if rng is None else rng)
+        if rng is not None and (isinstance(rng, bool) or not isinstance(rng, (int, np.integer))):
+            raise TypeError(
+                f"rng must be a numpy Generator (np.random.default_rng(seed)), an integer seed or None, got {rng!r}"
+            )
+        if rng is not None and rng < 0:
+            raise ValueError(f"rng must be a non-negative integer seed, got {rng!r}")
+        rng = np.random.default_rng(0 if rng is None else int(rng))
     m = int(n / (1 - j)) + 2  # enough frames even if all are the longest
     times = (1.0 + j * rng.uniform(-1.0, 1.0, m)) / f
     k = int(np.searchsorted(np.cumsum(times), d - 1e-12)) + 1
@@ -462,6 +473,11 @@ def simulate_fixed_timestep(frame_times: Any, dt: float, *, max_steps_per_frame:
     # summed in the same order as FixedTimestep.advance does, so both give the same numbers
     elapsed = np.cumsum(np.concatenate([np.full(ft.shape[:-1] + (1,), acc0), ft], axis=-1), axis=-1)[..., 1:]
     n_total, acc = _split(elapsed, step)
+    if n_total.size and n_total.max() >= 2.0**53:  # beyond this the step count is no longer an exact integer
+        raise ValueError(
+            f"dt = {step:g} s is too small for frame_times (up to {float(elapsed.max()):g} s in all): that is more "
+            "than 2^53 steps, which cannot be counted exactly"
+        )
     owed = np.diff(n_total, axis=-1, prepend=np.zeros(ft.shape[:-1] + (1,))).astype(np.int64)
     steps = owed if cap is None else np.minimum(owed, cap)
     dropped = (owed - steps) * step

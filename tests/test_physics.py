@@ -464,6 +464,29 @@ def test_cloth_forces_are_the_exercise_spring_forces(rng):
     np.testing.assert_allclose(cloth.accelerations(), expected, atol=1e-9)
 
 
+@pytest.mark.parametrize("damped, method, order", [
+    (False, "semi_implicit_euler", 1), (False, "verlet", 2),
+    (True, "semi_implicit_euler", 1), (True, "verlet", 1),  # the backward-difference velocity in the damping
+])
+def test_cloth_convergence_order_is_the_documented_one(damped, method, order):
+    """The Cloth docstring: Verlet is second order without velocity-dependent forces, first order with damping.
+
+    Without an exact solution the order comes from successive differences: |x(dt) − x(dt/2)| shrinks by 2^order
+    each time dt is halved.
+    """
+    kw = dict(spring_damping=0.05, damping=0.1) if damped else dict(spring_damping=0.0, damping=0.0)
+
+    def run(dt, T=0.1):
+        cloth = Cloth(4, 4, **kw)
+        cloth.step(dt, method, int(round(T / dt)))
+        return cloth.x
+
+    x = [run(dt) for dt in (2e-3, 1e-3, 5e-4, 2.5e-4)]
+    diffs = [np.abs(x[i] - x[i + 1]).max() for i in range(3)]
+    for ratio in (diffs[0] / diffs[1], diffs[1] / diffs[2]):
+        assert ratio == pytest.approx(2.0**order, rel=0.1)
+
+
 @pytest.mark.parametrize("method", P.INTEGRATORS)
 def test_cloth_step_uses_the_integrator_functions(method, rng):
     cloth = Cloth(4, 4, pinned=None, damping=0.0)
@@ -658,6 +681,29 @@ def test_bad_physics_arguments_name_the_argument(call, exc, match):
 def test_bad_system_arguments_name_the_argument(call, exc, match):
     with pytest.raises(exc, match=match):
         call()
+
+
+def test_emit_checks_its_count_and_emitter():
+    ps = ParticleSystem(10, Emitter())
+    with pytest.raises(TypeError, match="n must be an integer number of particles"):
+        ps.emit(2.5)
+    with pytest.raises(TypeError, match="n must be an integer"):
+        ps.emit("3")
+    with pytest.raises(TypeError, match="emitter must be an Emitter"):
+        ps.emit(3, emitter="fountain")
+    assert ps.emit(np.int64(3)) == 3 and ps.count == 3
+
+
+def test_a_huge_float_spring_index_is_reported_as_out_of_range_not_cast_to_garbage():
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # no "invalid value encountered in cast" on the way
+        with pytest.raises(ValueError, match=r"springs has 1 spring\(s\) with an index outside \[0, 2\).* to 1e\+30"):
+            spring_forces(X2, [[0.0, 1e30]], [1], 1.0)
+        with pytest.raises(ValueError, match=r"springs has 1 spring\(s\) with an index outside \[0, 2\).*from -3 to"):
+            spring_forces(X2, [[-3.0, 1.0]], [1], 1.0)
+    np.testing.assert_allclose(spring_forces(X2, [[0.0, 1.0]], [0.5], 2.0), [[1.0, 0, 0], [-1.0, 0, 0]])
 
 
 def test_a_bad_wind_function_is_reported():

@@ -203,6 +203,21 @@ def test_schedule_until_cuts_the_list():
     np.testing.assert_allclose(cut.impact_times, full.impact_times[: cut.impact_times.size])
 
 
+def test_beyond_the_listed_flights_is_an_error_not_a_ball_at_rest():
+    """Restitution 1 bounces forever; after the 100 000 flights bounce_schedule lists, the ball is not at rest."""
+    g, h = 9.81, 1.0
+    t_fall, period = math.sqrt(2 * h / g), 2 * math.sqrt(2 * g * h) / g
+    y, _ = P.bounce_height(t_fall + 10.5 * period, h, 1.0)  # the top of a flight: back at the drop height
+    assert y == pytest.approx(h)
+    late = t_fall + 100_000.5 * period  # the top of flight 100 001, about 25 hours in
+    with pytest.raises(ValueError, match=r"^t must be below .* s for restitution 1"):
+        P.bounce_height(late, h, 1.0)
+    with pytest.raises(ValueError, match=r"^t must be below"):
+        P.bouncing_ball([0.5, late], height=h, restitution=1.0)
+    # a ball that does come to rest is still simply lying there afterwards
+    assert P.bounce_height(1e6, h, 0.5) == (0.0, 0.0)
+
+
 # --------------------------------------------------------------------------------------------------
 # squash and stretch
 
@@ -297,7 +312,7 @@ def test_ball_moves_sideways_until_rest():
 @pytest.mark.parametrize(
     "call,match",
     [
-        (lambda: P.clock_hand_angles("noon"), "t"),
+        (lambda: P.clock_hand_angles("noon"), "^t must"),
         (lambda: P.clock_hand_angles(1.0, ticking="yes"), "ticking"),
         (lambda: P.clock_hand_transforms(0.0, lengths=(1, 2)), "lengths"),
         (lambda: P.clock_hand_transforms(0.0, lengths=(1, -2, 3)), "lengths"),
@@ -313,8 +328,8 @@ def test_ball_moves_sideways_until_rest():
         (lambda: P.bounce_schedule(1.0, 0.5, gravity=0), "gravity"),
         (lambda: P.bounce_schedule(1.0, 1.0), "until"),
         (lambda: P.bounce_schedule(1.0, 0.5, max_flights=0), "max_flights"),
-        (lambda: P.bounce_height(np.nan), "t"),
-        (lambda: P.squash_stretch_axes([1.0, 0.0]), "s"),
+        (lambda: P.bounce_height(np.nan), "^t must"),
+        (lambda: P.squash_stretch_axes([1.0, 0.0]), "^s must"),
         (lambda: P.ellipsoid_volume(1.0, (1, 2)), "axes"),
         (lambda: P.ellipsoid_volume(-1.0), "radius"),
         (lambda: P.ellipsoid_volume([1.0, 2.0], np.ones((3, 3))), "radius"),

@@ -86,6 +86,17 @@ def test_busy_wait_returns_at_once_when_late():
     assert r.clock_reads == 1 and r.waited == 0.0
 
 
+def test_busy_wait_on_a_clock_that_never_moves_is_an_error_not_a_hang():
+    frozen = T.FakeClock(read_cost=0.0)  # a fine clock for sleep_wait, whose sleeps advance it
+    with pytest.raises(ValueError, match="clock is a FakeClock with read_cost 0"):
+        T.busy_wait(0.0, 0.01, clock=frozen)
+    with pytest.raises(ValueError, match="clock is a FakeClock with read_cost 0"):
+        T.IdleCallback(None, 0.01, clock=T.FakeClock(read_cost=1e-12))()  # rounds to 0 ns
+    late = T.busy_wait(-1.0, 0.5, clock=frozen)  # no wait needed: returns at once, as before
+    assert late.clock_reads == 1 and late.waited == 0.0
+    assert T.sleep_wait(0.0, 0.01, clock=frozen, sleep=frozen.sleep).end >= 0.01
+
+
 def test_sleep_wait_is_cheap_and_still_waits():
     c = T.FakeClock(read_cost=1e-6)
     r = T.sleep_wait(0.0, 1 / 60, clock=c, sleep=c.sleep)
@@ -397,6 +408,9 @@ def test_timed_motion_shapes_and_values():
         (lambda: T.frame_schedule(0, 1), "fps"),
         (lambda: T.frame_schedule(30, -1), "duration"),
         (lambda: T.frame_schedule(30, 1, jitter=1.5), "jitter"),
+        (lambda: T.frame_schedule(30, 1, jitter=0.1, rng="seed"), "^rng must be a numpy Generator"),
+        (lambda: T.frame_schedule(30, 1, jitter=0.1, rng=-1), "^rng must be a non-negative"),
+        (lambda: T.simulate_fixed_timestep([1.0], 1e-300), r"^dt = 1e-300 s is too small"),
         (lambda: T.FixedTimestep(0.0), "dt"),
         (lambda: T.FixedTimestep(0.1, max_steps_per_frame=0), "max_steps_per_frame"),
         (lambda: T.FixedTimestep(0.1, max_steps_per_frame=2.5), "max_steps_per_frame"),
@@ -410,7 +424,7 @@ def test_timed_motion_shapes_and_values():
         (lambda: T.per_frame_motion([0.1], "5"), "increment"),
         (lambda: T.fixed_step_motion([0.1], [1, 2], 0.1), "speed"),
         (lambda: T.slow_in_slow_out(0.5, 2.0), "amount"),
-        (lambda: T.slow_in_slow_out("a"), "u"),
+        (lambda: T.slow_in_slow_out("a"), "^u must"),
         (lambda: T.anticipation(0.5, -1.0), "amount"),
         (lambda: T.overshoot(0.5, -1.0), "amount"),
         (lambda: T.follow_through(0.5, damping=-1.0), "damping"),
