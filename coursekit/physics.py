@@ -576,12 +576,17 @@ class ParticleSystem:
             return self._wind
         w = np.asarray(self._wind(self.positions, self.time), dtype=float)
         try:
-            return np.broadcast_to(w, self.positions.shape)
+            w = np.broadcast_to(w, self.positions.shape)
         except ValueError:
             raise ValueError(
                 f"wind(positions, t) must return a 3-vector or an array of shape {shape_str(self.positions.shape)}, "
                 f"got shape {shape_str(w.shape)}"
             ) from None
+        bad = ~np.isfinite(w[self.alive]).all(axis=-1)  # the free slots do not matter
+        if bad.any():  # a NaN would spread silently through every living particle
+            raise ValueError(f"wind(positions, t) returned non-finite accelerations for {int(bad.sum())} living "
+                             f"particle(s) at t = {self.time:g} s")
+        return w
 
     # -- simulation -------------------------------------------------------------------------------
     def emit(self, n: int, emitter: Emitter | None = None) -> int:

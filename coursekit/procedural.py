@@ -105,12 +105,14 @@ def clock_hand_angles(t: Any, *, ticking: bool = False) -> HandAngles:
     )
 
 
-def _three(x: Any, name: str) -> np.ndarray:
+def _three(x: Any, name: str, *, positive: bool = False) -> np.ndarray:
     a = as_float_array(x, name)
     if a.shape == ():
         a = np.full(3, float(a))
     if a.shape != (3,):
         raise ValueError(f"{name} must be one number or three (hour, minute, second), got shape {shape_str(a.shape)}")
+    if positive and np.any(a <= 0):
+        raise ValueError(f"{name} must be positive, got {a.tolist()}")
     return a
 
 
@@ -135,11 +137,9 @@ def clock_hand_transforms(t: Any, *, lengths: Any = (0.5, 0.75, 0.85), widths: A
     another and never intersect). ``lengths``, ``widths``, ``layers``: one number or three; angles from
     :func:`clock_hand_angles`. Pass ``M.reshape(-1, 4, 4)`` of one time to ``coursekit.viz.Boxes``.
     """
-    L = _three(lengths, "lengths")
+    L = _three(lengths, "lengths", positive=True)
     w = _three(widths, "widths")
     z = _three(layers, "layers")
-    if np.any(L <= 0):
-        raise ValueError(f"lengths must be positive, got {L.tolist()}")
     if np.any(w <= 0):
         raise ValueError(f"widths must be positive, got {w.tolist()}")
     th = check_scalar(thickness, "thickness", positive=True)
@@ -156,7 +156,7 @@ def clock_hand_segments(t: Any, *, lengths: Any = (0.5, 0.75, 0.85), center: Any
     The tip of hand ``i`` is ``center + L_i (−sin a_i, cos a_i, 0)``: ``+y`` (12 o'clock) rotated by the angle
     ``a_i`` about ``z``. For ``coursekit.viz.Lines``.
     """
-    L = _three(lengths, "lengths")
+    L = _three(lengths, "lengths", positive=True)
     c = _check_center(center)
     a = np.stack(clock_hand_angles(t, ticking=ticking), axis=-1)  # (..., 3)
     tips = c + L[:, None] * np.stack([-np.sin(a), np.cos(a), np.zeros_like(a)], axis=-1)

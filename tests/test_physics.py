@@ -385,6 +385,19 @@ def test_wind_as_a_function_of_position_and_time():
     assert ps.velocities[1, 0] == pytest.approx(-0.2)
 
 
+def test_a_wind_that_returns_nan_is_an_error_not_nan_particles():
+    def gusty(x, t):
+        w = np.zeros_like(x)
+        w[0] = np.nan  # a division by zero in the user's wind field, say
+        return w
+
+    ps = ParticleSystem(4, Emitter(rate=0.0, lifetime=10.0, speed=0.0), gravity=(0, 0, 0), wind=gusty, ground=None)
+    ps.step(0.1)  # slot 0 is free: its NaN does not matter
+    ps.emit(2)
+    with pytest.raises(ValueError, match=r"wind\(positions, t\) returned non-finite accelerations for 1 living"):
+        ps.step(0.1)
+
+
 def test_emitter_directions_stay_in_the_cone_and_disc(rng):
     e = Emitter((0, 1, 0), (0, 0, 1), speed=2.0, speed_jitter=0.5, spread=0.3, shape="disc", radius=0.4,
                 lifetime=1.0, lifetime_jitter=0.2)

@@ -320,6 +320,7 @@ def test_ball_moves_sideways_until_rest():
         (lambda: P.clock_hand_transforms(0.0, thickness=0), "thickness"),
         (lambda: P.clock_hand_transforms(0.0, center=(0, 0)), "center"),
         (lambda: P.clock_hand_segments(0.0, center=[(0, 0, 0), (1, 1, 1)]), "center"),
+        (lambda: P.clock_hand_segments(0.0, lengths=(0.5, -0.75, 0.85)), "^lengths must be positive"),
         (lambda: P.clock_face_ticks(0.0), "radius"),
         (lambda: P.clock_face_ticks(1.0, hour_length=2.0), "hour_length"),
         (lambda: P.time_of_day([1, 2], [1, 2, 3]), "hours"),
