@@ -132,24 +132,28 @@ def check_springs(springs: Any, n_particles: int, name: str = "springs") -> np.n
     return arr
 
 
-def _per_spring(value: Any, name: str, m: int, *, allow_zero: bool = True) -> np.ndarray | float:
-    """A scalar or an ``(m,)`` array of non-negative finite numbers."""
+def _one_or_each(value: Any, name: str, n: int, *, each: str, allow_zero: bool = True) -> np.ndarray | float:
+    """A single number or one per ``each`` (``(n,)``), all non-negative (``allow_zero``) or all positive."""
+    rule = "non-negative" if allow_zero else "positive"
     arr = as_float_array(value, name)
     if arr.ndim == 0:
         if arr < 0 or (not allow_zero and arr == 0):
-            raise ValueError(f"{name} must be {'non-negative' if allow_zero else 'positive'}, got {float(arr):g}")
+            raise ValueError(f"{name} must be {rule}, got {float(arr):g}")
         return float(arr)
-    if arr.shape != (m,):
+    if arr.shape != (n,):
         raise ValueError(
-            f"{name} must be a single number or have shape ({m},) (one value per spring), "
+            f"{name} must be a single number or have shape ({n},) (one value per {each}), "
             f"got shape {shape_str(arr.shape)}"
         )
-    if arr.size and (arr.min() < 0 or (not allow_zero and arr.min() == 0)):
-        raise ValueError(
-            f"{name} must be {'non-negative' if allow_zero else 'positive'}: "
-            f"{int((arr < 0).sum() if allow_zero else (arr <= 0).sum())} value(s) are not"
-        )
+    bad = (arr < 0) if allow_zero else (arr <= 0)
+    if bad.any():
+        raise ValueError(f"{name} must be {rule}: {int(bad.sum())} value(s) are not")
     return arr
+
+
+def _per_spring(value: Any, name: str, m: int) -> np.ndarray | float:
+    """A scalar or an ``(m,)`` array of non-negative finite numbers, one per spring."""
+    return _one_or_each(value, name, m, each="spring")
 
 
 def _rest_lengths(rest_lengths: Any, m: int) -> np.ndarray:
@@ -318,19 +322,7 @@ def verlet_step(x: Any, x_prev: Any, a: Any, dt: float) -> tuple[np.ndarray, np.
 
 def _masses(masses: Any, n: int, name: str = "masses") -> np.ndarray | float:
     """A positive scalar mass or one per particle ``(n,)``."""
-    arr = as_float_array(masses, name)
-    if arr.ndim == 0:
-        if not arr > 0:
-            raise ValueError(f"{name} must be positive, got {float(arr):g}")
-        return float(arr)
-    if arr.shape != (n,):
-        raise ValueError(
-            f"{name} must be a single number or have shape ({n},) (one mass per particle), got shape "
-            f"{shape_str(arr.shape)}"
-        )
-    if arr.size and not arr.min() > 0:
-        raise ValueError(f"{name} must be positive: {int((arr <= 0).sum())} value(s) are not")
-    return arr
+    return _one_or_each(masses, name, n, each="particle", allow_zero=False)
 
 
 def spring_lengths(x: Any, springs: Any) -> np.ndarray:

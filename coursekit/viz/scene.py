@@ -872,6 +872,21 @@ class Sphere(Piece):
         return f"Sphere(center={np.round(self.center, 3).tolist()}, radius={self.radius:g}, axes={np.round(self.axes, 3).tolist()})"
 
 
+def _item_scalars(piece: Piece, scalars: Any, n: int, each: str) -> np.ndarray | None:
+    """The ``(n,)`` scalars of an update of ``piece`` (one per ``each``), required iff it was made with scalars."""
+    kind = type(piece).__name__
+    if not piece.has_scalars:
+        if scalars is not None:
+            raise ValueError(f"scalars: these {kind} were made without scalars; pass scalars= when making them")
+        return None
+    if scalars is None:
+        raise ValueError(f"scalars: these {kind} were made with scalars, so update needs scalars (n,) too")
+    s = as_float_array(scalars, "scalars").reshape(-1) if np.size(scalars) else np.zeros(0)
+    if s.shape != (n,):
+        raise ValueError(f"scalars must have shape ({n},), one per {each}, got shape {shape_str(np.shape(scalars))}")
+    return s
+
+
 class Points(Piece):
     """A point cloud: particles of a fountain or of smoke, cloth nodes, mocap markers.
 
@@ -909,14 +924,7 @@ class Points(Piece):
     def update(self, points: Any, scalars: Any = None, *, _render: bool = True) -> None:
         """Replace the points, ``(n, 3)`` with any ``n``; ``scalars`` ``(n,)`` is required if made with scalars."""
         P = np.zeros((0, 3)) if np.size(points) == 0 else _points(points, "points")
-        if self.has_scalars:
-            if scalars is None:
-                raise ValueError("scalars: these Points were made with scalars, so update needs scalars (n,) too")
-            s = as_float_array(scalars, "scalars").reshape(-1) if np.size(scalars) else np.zeros(0)
-            if s.shape != (len(P),):
-                raise ValueError(f"scalars must have shape ({len(P)},), one per point, got shape {shape_str(np.shape(scalars))}")
-        elif scalars is not None:
-            raise ValueError("scalars: these Points were made without scalars; pass scalars= when making them")
+        s = _item_scalars(self, scalars, len(P), "point")
         if len(P) == self.n and self.n:
             self.mesh.points[:] = P
             if self.has_scalars:
@@ -968,14 +976,7 @@ class Lines(Piece):
         if S.ndim != 3 or S.shape[1] != 2:
             raise ValueError(f"segments must have shape (n, 2, 3): a start and an end point each, got shape {shape_str(S.shape)}")
         n = len(S)
-        if self.has_scalars:
-            if scalars is None:
-                raise ValueError("scalars: these Lines were made with scalars, so update needs scalars (n,) too")
-            s = as_float_array(scalars, "scalars").reshape(-1) if np.size(scalars) else np.zeros(0)
-            if s.shape != (n,):
-                raise ValueError(f"scalars must have shape ({n},), one per segment, got shape {shape_str(np.shape(scalars))}")
-        elif scalars is not None:
-            raise ValueError("scalars: these Lines were made without scalars; pass scalars= when making them")
+        s = _item_scalars(self, scalars, n, "segment")
         if n == self.n and n:
             self.mesh.points[:] = S.reshape(-1, 3)
             if self.has_scalars:

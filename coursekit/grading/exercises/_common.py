@@ -296,6 +296,35 @@ class Mistake:
     applies: Callable[[tuple, dict], bool] | None = None
 
 
+def _first_matching_mistake(
+    got: Any,
+    expected: Any,
+    args: tuple,
+    kwargs: dict,
+    mistakes: Sequence[Mistake],
+    evaluate: Callable[[Callable[..., Any], tuple, dict], Any],
+    matches: Callable[[Any, Any], bool],
+) -> str:
+    """The hint of the first mistake whose wrong value (``evaluate(m.wrong, args, kwargs)``) is what came back.
+
+    A mistake whose wrong value equals the expected one would not show on this input and is skipped; so is one
+    that does not apply, raises, or evaluates to None.
+    """
+    for m in mistakes:
+        try:
+            if m.applies is not None and not m.applies(args, kwargs):
+                continue
+            with np.errstate(all="ignore"):
+                wrong = evaluate(m.wrong, args, kwargs)
+        except Exception:
+            continue
+        if wrong is None or matches(expected, wrong):
+            continue
+        if matches(got, wrong):
+            return m.hint
+    return ""
+
+
 def find_hint(
     got: np.ndarray,
     expected: np.ndarray,
@@ -311,21 +340,12 @@ def find_hint(
         args, kwargs = decoded if decoded is not None else decode_case(case)
     except Exception:  # a case the decoder cannot read has no hints; the comparison already failed
         return ""
-    for m in mistakes:
-        try:
-            if m.applies is not None and not m.applies(args, kwargs):
-                continue
-            with np.errstate(all="ignore"):
-                wrong = np.asarray(m.wrong(*decode(args), **decode(kwargs)), dtype=float)
-        except Exception:
-            continue
-        if wrong.shape != got.shape:
-            continue
-        if matches(expected, wrong):  # this mistake would not show on this input
-            continue
-        if matches(got, wrong):
-            return m.hint
-    return ""
+
+    def evaluate(wrong_fn, a, k):
+        wrong = np.asarray(wrong_fn(*decode(a), **decode(k)), dtype=float)
+        return wrong if wrong.shape == got.shape else None
+
+    return _first_matching_mistake(got, expected, args, kwargs, mistakes, evaluate, matches)
 
 
 def _shape_hint(got_shape: tuple, exp_shape: tuple) -> str:
@@ -576,19 +596,12 @@ def trajectory_compare(
             run = get_driver(driver)
         except Exception:  # a case the decoder cannot read has no hints
             return ""
-        for m in mistakes:
-            try:
-                if m.applies is not None and not m.applies(args, kwargs):
-                    continue
-                with np.errstate(all="ignore"):
-                    wrong, _ = _read_trajectory(to_plain(run(m.wrong, *decode(args), **decode(kwargs))))
-            except Exception:
-                continue
-            if wrong is None or same(wrong, exp, loose):  # this mistake would not show on this system
-                continue
-            if same(got, wrong, loose):
-                return m.hint
-        return ""
+
+        def evaluate(wrong_step, a, k):  # the trajectory a student with this mistake gets
+            return _read_trajectory(to_plain(run(wrong_step, *decode(a), **decode(k))))[0]
+
+        return _first_matching_mistake(got, exp, args, kwargs, mistakes, evaluate,
+                                       lambda p, q: same(p, q, loose))
 
     def compare(got: Any, expected: Any, case: Case) -> Verdict:
         exp, problem = _read_trajectory(expected)

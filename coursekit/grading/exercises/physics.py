@@ -394,16 +394,23 @@ def _stepping_hidden(rng, system):
     ]
 
 
-EXPLICIT_EULER_STEP = FunctionSpec(
-    name="explicit_euler_step",
-    points=3.0,
-    public_cases=_euler_public,
-    hidden_cases=lambda rng: _stepping_hidden(rng, _euler_system),
-    reference=physics.explicit_euler_step,
-    compare=trajectory_compare("trajectory_xv", EULER_MISTAKES, what="the trajectory of explicit_euler_step"),
-    driver="trajectory_xv",
-    description="x_new = x + dt v, v_new = v + dt a, stepped along a trajectory",
-)
+def _stepping_spec(reference, driver: str, public_cases, system, mistakes, description: str) -> FunctionSpec:
+    """A step function graded along trajectories: its driver runs it, and the comparison runs the same driver."""
+    name = reference.__name__
+    return FunctionSpec(
+        name=name,
+        points=3.0,
+        public_cases=public_cases,
+        hidden_cases=lambda rng: _stepping_hidden(rng, system),
+        reference=reference,
+        compare=trajectory_compare(driver, mistakes, what=f"the trajectory of {name}"),
+        driver=driver,
+        description=description,
+    )
+
+
+EXPLICIT_EULER_STEP = _stepping_spec(physics.explicit_euler_step, "trajectory_xv", _euler_public, _euler_system,
+                                     EULER_MISTAKES, "x_new = x + dt v, v_new = v + dt a, stepped along a trajectory")
 
 
 # --------------------------------------------------------------------------------------------------
@@ -457,15 +464,7 @@ def _verlet_public():
     return _trajectory_cases(_verlet_system, True)
 
 
-VERLET_STEP = FunctionSpec(
-    name="verlet_step",
-    points=3.0,
-    public_cases=_verlet_public,
-    hidden_cases=lambda rng: _stepping_hidden(rng, _verlet_system),
-    reference=physics.verlet_step,
-    compare=trajectory_compare("trajectory_verlet", VERLET_MISTAKES, what="the trajectory of verlet_step"),
-    driver="trajectory_verlet",
-    description="x_new = 2 x − x_prev + dt² a, returns (x_new, x), stepped along a trajectory",
-)
+VERLET_STEP = _stepping_spec(physics.verlet_step, "trajectory_verlet", _verlet_public, _verlet_system,
+                             VERLET_MISTAKES, "x_new = 2 x − x_prev + dt² a, returns (x_new, x), stepped along a trajectory")
 
 EXERCISE = ExerciseSpec(id=ID, title=TITLE, functions=(SPRING_FORCES, EXPLICIT_EULER_STEP, VERLET_STEP))
