@@ -219,7 +219,7 @@ def _kernel_cpu_s(server) -> float:
 # A hand's steady drag, played inside the page: pointer events at MOVES_PER_S a second on the page's own clock
 # (as a mouse delivers them, whatever the test driver's speed), two sweeps back and forth, released between.
 _JS_DRAG = r"""
-async ([x0, y0, dx, dy, seconds, rate]) => {
+async ([x0, y0, dx, dy, seconds, rate, xc, yc]) => {
   let captured = null;  // as the browser does during a drag: moves go to where the press was
   const fire = (type, x, y) => {
     const el = captured || document.elementFromPoint(x, y) || document.body;
@@ -237,22 +237,26 @@ async ([x0, y0, dx, dy, seconds, rate]) => {
       const phase = (performance.now() - t0) / (seconds * 1000);
       if (phase >= 1) { resolve(); return; }
       const reach = Math.abs(((4 * phase + 0.5) % 2) - 1) * 2 - 1;
-      fire('pointermove', x0 + dx * reach, y0 + dy * reach);
+      fire('pointermove', xc + dx * reach, yc + dy * reach);
       moves++;
       setTimeout(step, Math.max(0, t0 + (moves * 1000) / rate - performance.now()));
     };
     step();
   });
-  fire('pointermove', x0 + 0.37 * dx, y0 + 0.37 * dy);
-  fire('pointerup', x0 + 0.37 * dx, y0 + 0.37 * dy);
+  fire('pointermove', xc + 0.37 * dx, yc + 0.37 * dy);
+  fire('pointerup', xc + 0.37 * dx, yc + 0.37 * dy);
   return {moves: moves + 1, seconds: (performance.now() - t0) / 1000};
 }
 """
 
 
-def _drag(page, x0: float, y0: float, seconds: float, dx: float, dy: float) -> tuple[float, int]:
-    """A steady back-and-forth drag from (x0, y0) (see ``_JS_DRAG``); returns its length and its pointer moves."""
-    r = page.evaluate(_JS_DRAG, [x0, y0, dx, dy, seconds, MOVES_PER_S])
+def _drag(
+    page, x0: float, y0: float, seconds: float, dx: float, dy: float, centre: tuple[float, float] | None = None
+) -> tuple[float, int]:
+    """A steady back-and-forth drag pressed at (x0, y0), by ±(dx, dy) about ``centre`` (default the press point;
+    see ``_JS_DRAG``); returns its length and its pointer moves."""
+    xc, yc = centre if centre is not None else (x0, y0)
+    r = page.evaluate(_JS_DRAG, [x0, y0, dx, dy, seconds, MOVES_PER_S, xc, yc])
     return r["seconds"], r["moves"]
 
 
@@ -293,6 +297,23 @@ def _kernel_log(lp, seconds: float) -> dict:
         return {"error": str(exc)[:200]}
 
 
+_STEPS = """
+import ipywidgets as _w
+from coursekit.viz.widgets import all_controls as _all
+_c = [c for c in _all() if c.views and hasattr(c.views[0], "_sync")]
+_s = [w for w in _c[0].sliders.values() if isinstance(w, (_w.FloatSlider, _w.IntSlider))] if _c else []
+print(int(round((_s[0].max - _s[0].min) / _s[0].step)) + 1 if _s else 0)
+"""
+
+
+def _slider_steps(lp) -> int:
+    """How many values the dragged slider has (the first numeric slider of the notebook's first controls)."""
+    try:
+        return int(lp.kernel_execute(_STEPS).split()[-1]) or 361
+    except Exception:  # a plain notebook without coursekit's controls (the baseline): its one slider
+        return 361
+
+
 def measure_slider(lp, server, seconds: float) -> dict:
     page = lp.page
     view = lp.views().nth(0)
@@ -302,9 +323,19 @@ def measure_slider(lp, server, seconds: float) -> dict:
     label = page.evaluate(_JS_RECORD, [view.element_handle(), handle.element_handle()]).strip()
     box = handle.bounding_box()
     x0, y0 = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+    # about the middle of the track, far enough that every pointer move passes a value (a slider of few steps
+    # moves its value only every few pixels), and never past the ends
+    track = handle.evaluate(
+        "(h) => { const t = h.closest('.noUi-target') || h.parentElement; const r = t.getBoundingClientRect();"
+        " return {x: r.x, width: r.width}; }"
+    )
+    n_values = _slider_steps(lp)
+    per_value = track["width"] / max(n_values - 1, 1)
+    amplitude = min(max(AMPLITUDE_PX, 1.1 * per_value * MOVES_PER_S * seconds / 8.0), 0.45 * track["width"])
+    centre = (track["x"] + track["width"] / 2, y0)
     cpu0 = _kernel_cpu_s(server)
     t_start = page.evaluate("() => performance.now()")
-    duration, moves = _drag(page, x0, y0, seconds, AMPLITUDE_PX, 0.0)
+    duration, moves = _drag(page, x0, y0, seconds, amplitude, 0.0, centre)
     t_end = page.evaluate("() => performance.now()")
     lp.wait_src_settled(0, quiet_s=1.0, timeout_s=120)
     cpu1 = _kernel_cpu_s(server)
@@ -320,7 +351,11 @@ def measure_slider(lp, server, seconds: float) -> dict:
         if times:
             latencies.append(f["t"] - times[-1])
     out = _stats(frames, t_start, t_end, latencies)
+    # the most frames the drag can show: how often the slider's readout changed (a slider of few steps changes
+    # its value only every few pixels)
+    out["values_per_s"] = round(len([t for t, _ in inputs if t_start <= t <= t_end]) / ((t_end - t_start) / 1000.0), 1)
     out["kernel"] = _kernel_log(lp, seconds)
+    out["drawn_ahead"] = view.evaluate("(v) => v.__ck && v.__ck.ahead ? v.__ck.ahead().drawn : 0")
     out["long_tasks"] = data.get("longTasks")
     if data.get("busy"):
         out["page_busy"] = {k: round(v, 1) for k, v in data["busy"].items()}
@@ -329,6 +364,7 @@ def measure_slider(lp, server, seconds: float) -> dict:
     out.update(
         moves_per_s=round(moves / duration, 1),
         slider=label,
+        amplitude_px=round(amplitude, 1),
         final_value=final_input,
         final_shown=final_shown,
         final_ok=final_input is not None and final_shown is not None and abs(final_input - final_shown) < 1e-6,
@@ -361,6 +397,29 @@ def measure_camera(lp, server, seconds: float) -> dict:
     return out
 
 
+_AHEAD_PENDING = """
+from coursekit.viz.widgets import all_controls as _all
+_p = [c._precompute for c in _all() if getattr(c, "_precompute", None) is not None and not c._precompute.disabled]
+print(sum(1 for p in _p if p._job is not None or p._wanted() is not None), sum(p.tables_sent for p in _p))
+"""
+
+
+def _wait_ahead(lp, timeout_s: float = 60.0) -> dict:
+    """Wait until the kernel has made the tables of frames ahead (bind(precompute=True)), as a student reading the
+    cell gives it time to; returns how many it made and how long that took."""
+    import time
+
+    t0 = time.monotonic()
+    while True:
+        pending, made = (int(x) for x in lp.kernel_execute(_AHEAD_PENDING).split()[-2:])
+        if pending == 0 or time.monotonic() - t0 > timeout_s:
+            break
+        lp.page.wait_for_timeout(250)
+    lp.page.wait_for_timeout(500)  # the last table's messages reach the page
+    tables = lp.views().nth(0).evaluate("(v) => v.__ck && v.__ck.ahead ? v.__ck.ahead().tables : 0")
+    return {"tables_made": made, "tables_in_page": tables, "wait_s": round(time.monotonic() - t0, 1)}
+
+
 def run_case(chromium, server, path: str, seconds: float, camera: bool) -> dict:
     context = chromium.new_context(viewport={"width": 1280, "height": 1000})
     page = context.new_page()
@@ -373,7 +432,9 @@ def run_case(chromium, server, path: str, seconds: float, camera: bool) -> dict:
             raise RuntimeError(f"{path}: " + "\n".join(errors))
         lp.wait_widgets_rendered()
         lp.wait_src_settled(0, quiet_s=1.0, timeout_s=120)
+        ahead = _wait_ahead(lp)
         result = {"slider": measure_slider(lp, server, seconds)}
+        result["slider"]["ahead"] = ahead
         if camera:
             result["camera"] = measure_camera(lp, server, seconds)
         return result
@@ -391,6 +452,9 @@ def main(argv: list[str]) -> int:
         default="perComm",
         choices=_lab.COMMS_MODES,
         help="JupyterLab's commsOverSubshells for the run (default perComm)",
+    )
+    parser.add_argument(
+        "--renderers", default="webgl,image", help="which of coursekit's renderers to measure (default webgl,image)"
     )
     parser.add_argument("cases", nargs="*", help="of 01 03 07 100k baseline (default: all)")
     args = parser.parse_args(argv)
@@ -412,7 +476,7 @@ def main(argv: list[str]) -> int:
         with sync_playwright() as p:
             chromium = _lab.launch_chromium(p)
             try:
-                for renderer in ("webgl", "image"):
+                for renderer in [r for r in ("webgl", "image") if r in args.renderers.split(",")]:
                     cases = [c for c in wanted if c in paths]
                     if renderer == "image" and "baseline" in wanted:
                         cases.append("baseline")  # measured beside the old design, in the same server
@@ -443,8 +507,8 @@ def report(results: dict, json_path: Path | None) -> int:
     print()
     print("Frames a student sees (real JupyterLab, headless Chromium, 36 pointer moves/s; medians, busy machine)")
     head = (
-        f"{'case':<16} {'drag':<7} {'fps':>6} {'latency ms (median / p95)':>27} {'kernel CPU ms/frame':>20} "
-        f"{'last value shown':>17}"
+        f"{'case':<16} {'drag':<7} {'fps (of values/s)':<12} {'latency ms (median / p95)':>27} "
+        f"{'kernel CPU ms/frame':>20} {'last value shown':>17}"
     )
     print(head)
     print("-" * len(head))
@@ -468,7 +532,11 @@ def report(results: dict, json_path: Path | None) -> int:
                 if drag == "camera"
                 else ("yes" if m.get("final_ok") else f"NO ({m.get('final_shown')} for {m.get('final_value')})")
             )
-            print(f"{key:<16} {drag:<7} {m['fps']:>6.1f} {lat:>27} {m['kernel_cpu_ms_per_frame']:>20.1f} {final:>17}")
+            values = f" of {m['values_per_s']:.0f}" if drag == "slider" and m.get("values_per_s") is not None else ""
+            print(
+                f"{key:<16} {drag:<7} {m['fps']:>6.1f}{values:<6} {lat:>21} {m['kernel_cpu_ms_per_frame']:>20.1f} "
+                f"{final:>17}"
+            )
             if key.endswith("/webgl"):
                 goal = m["fps"] >= GOAL_FPS and (m["latency_median_ms"] or 1e9) <= GOAL_LATENCY_MS
                 if drag == "slider":

@@ -65,20 +65,135 @@ function makeStore(model) {
     views: new Set(),
     pendingAck: null,
     model,
+    state: null, // {epoch, values}: what the scene shown is a function of (see Frames ahead)
+    tables: new Map(), // slider model id -> its table of frames ahead
+    incoming: new Map(), // tables whose messages are still arriving
   };
   store.busy = { patchMs: 0, patches: 0, drawMs: 0, draws: 0 }; // where the page's time goes (benchmark)
   model.on("msg:custom", (msg, buffers) => {
     if (msg && store.inputAnswered) store.inputAnswered(msg.type === "input" ? msg.seq : msg.input);
+    if (msg && msg.type === "ahead") { receiveTable(store, msg, buffers || []); return; }
     if (!msg || msg.type !== "scene") return;
     const t0 = performance.now();
     applyPatch(store, msg, buffers || []);
     store.busy.patchMs += performance.now() - t0;
     store.busy.patches++;
+    if (store.reconcile) store.reconcile();
   });
   return store;
 }
 
+// ------------------------------------------------------------------------------------------------------------
+// Frames ahead (coursekit/viz/ahead.py): for one slider, the fields and arrays of the objects that change with
+// it, at every value it can take, made by the kernel while the controls rest. A drag of that slider is drawn
+// from the table at once, without a round trip, while the table holds: the same epoch (nothing else changed the
+// scene), the other sliders where the table was made, and the scene now showing those other values.
+// ------------------------------------------------------------------------------------------------------------
+
+function decodeSpecs(specs, buffers) {
+  const out = new Map();
+  for (const spec of specs || []) {
+    const fields = {};
+    for (const [k, v] of Object.entries(spec)) if (k !== "id" && k !== "arrays") fields[k] = v;
+    const arrays = {};
+    const a = spec.arrays || {};
+    if ("positions" in a) arrays.positions = typed(buffers, a.positions, Float32Array);
+    if ("index" in a) arrays.index = typed(buffers, a.index, Uint32Array);
+    if ("colors" in a) arrays.colors = typed(buffers, a.colors, Uint8Array);
+    out.set(spec.id, { fields, arrays });
+  }
+  return out;
+}
+
+function receiveTable(store, msg, buffers) {
+  const state = store.state || {};
+  if (msg.epoch !== state.epoch) return; // made for a scene this page no longer shows
+  let t = store.incoming.get(msg.slider);
+  if (msg.part === 0 || !t || t.epoch !== msg.epoch) {
+    if (msg.part !== 0) return;
+    t = {
+      slider: msg.slider, epoch: msg.epoch, others: msg.others || {}, values: msg.values || [],
+      base: decodeSpecs(msg.base, buffers), texts: msg.texts || [], bars: msg.bars || [],
+      entries: new Array((msg.values || []).length).fill(null), parts: msg.parts, received: 0,
+    };
+    store.incoming.set(msg.slider, t);
+  }
+  (msg.entries || []).forEach((e, i) => {
+    if (!e) return;
+    t.entries[msg.first + i] = {
+      objects: decodeSpecs(e.objects, buffers), alt: e.alt, tag: e.tag, texts: e.texts, bars: e.bars,
+    };
+  });
+  t.received++;
+  if (t.received === t.parts) {
+    store.incoming.delete(msg.slider);
+    store.tables.set(msg.slider, t);
+    for (const v of store.views) v.root.dataset.ahead = String(store.tables.size);
+  }
+}
+
+// The entry of table t for a slider value, or -1.
+function entryIndex(t, value) {
+  const n = t.values.length;
+  if (typeof value !== "number" || n === 0) return -1;
+  const lo = t.values[0];
+  const step = n > 1 ? (t.values[n - 1] - lo) / (n - 1) : 1;
+  const k = Math.round((value - lo) / step);
+  if (k < 0 || k >= n || !t.entries[k]) return -1;
+  return Math.abs(t.values[k] - value) <= 1e-9 * Math.max(1, Math.abs(value)) ? k : -1;
+}
+
+// Draw value k of table t: every object the slider moves gets its fields and arrays at that value.
+function applyEntry(store, t, k) {
+  const e = t.entries[k];
+  for (const [id, b] of t.base) {
+    let o = store.objects.get(id);
+    if (!o) { // shown at other values only (the base has it whole)
+      o = { id, kind: b.fields.kind, version: 0, geometryVersion: 0 };
+      store.objects.set(id, o);
+    }
+    const d = e.objects.get(id);
+    Object.assign(o, b.fields, d ? d.fields : null);
+    for (const name of Object.keys(b.arrays)) {
+      const a = d && name in d.arrays ? d.arrays[name] : b.arrays[name];
+      if (o[name] !== a) { o[name] = a; o.geometryVersion++; }
+    }
+    o.version++;
+  }
+  store.texts = e.texts || t.texts;
+  store.bars = e.bars || t.bars;
+  store.alt = e.alt;
+  store.tag = e.tag;
+  store.state = { epoch: t.epoch, values: Object.assign({}, t.others, { [t.slider]: t.values[k] }) };
+  store.version++;
+  store.aheadDrawn = (store.aheadDrawn || 0) + 1;
+  store.fromTable = true;
+  for (const v of store.views) v.invalidate();
+}
+
+// Show the sliders' values from a table if one holds for them (values: model id -> value, as the page's sliders
+// have them); true if drawn (or shown already).
+function drawAhead(store, values) {
+  const state = store.state;
+  if (!state || !state.values) return false;
+  let differ = 0;
+  for (const [id, v] of Object.entries(values)) if (state.values[id] !== v) differ++;
+  if (differ === 0) return true;
+  for (const t of store.tables.values()) {
+    if (t.epoch !== state.epoch || !(t.slider in values)) continue;
+    let holds = true;
+    for (const [id, v] of Object.entries(t.others)) {
+      if (values[id] !== v || state.values[id] !== v) { holds = false; break; }
+    }
+    if (!holds) continue;
+    const k = entryIndex(t, values[t.slider]);
+    if (k >= 0) { applyEntry(store, t, k); return true; }
+  }
+  return false;
+}
+
 function applyPatch(store, msg, buffers) {
+  store.fromTable = false;
   if (msg.full) store.objects.clear();
   for (const id of msg.remove || []) store.objects.delete(id);
   for (const spec of msg.objects || []) {
@@ -105,6 +220,14 @@ function applyPatch(store, msg, buffers) {
   if (typeof msg.alt === "string") store.alt = msg.alt;
   if ("tag" in msg) store.tag = msg.tag;
   if (msg.size) store.size = msg.size;
+  if (msg.state) {
+    if (!store.state || msg.state.epoch !== store.state.epoch) {
+      store.tables.clear();
+      store.incoming.clear();
+      for (const v of store.views) v.root.dataset.ahead = "0";
+    }
+    store.state = msg.state;
+  }
   store.seq = msg.seq;
   store.version++;
   if (store.views.size === 0) ack(store, msg.seq);
@@ -448,6 +571,7 @@ class ViewCopy {
     root.append(canvas, textCanvas, help);
     this.el.appendChild(root);
     this.root = root;
+    root.dataset.ahead = String(this.store.tables.size); // how many sliders this page can draw by itself
     this.canvas = canvas;
     this.textCanvas = textCanvas;
 
@@ -471,6 +595,11 @@ class ViewCopy {
       snapshot: (type = "image/png", quality = 0.85) => this.snapshot(type, quality),
       count: () => this.frames.length,
       busy: () => ({ ...this.store.busy }),
+      // frames ahead: tables held, entries drawn, and whether the scene now shown came from a table
+      ahead: () => ({ tables: this.store.tables.size, drawn: this.store.aheadDrawn || 0,
+                      fromTable: !!this.store.fromTable }),
+      // draw these slider values (model id -> value; the others as shown) from a table, as a drag would
+      drawAhead: (values) => drawAhead(this.store, Object.assign({}, (this.store.state || {}).values, values)),
       copy: this,
       // milliseconds per frame of n frames drawn back to back (each read back, so the GPU work is counted)
       timeDraws: (n = 20) => {
@@ -1053,6 +1182,7 @@ function watchInputs(store) {
   let lastSent = 0;
   const flush = () => {
     if (!pending) return;
+    if (model.get("send_inputs") === false) { pending = null; return; } // another view of the controls sends
     const now = performance.now();
     if (seq - answered >= INPUTS_IN_FLIGHT && now - lastSent < INPUT_GIVE_UP_MS) {
       clearTimeout(retry);
@@ -1075,12 +1205,18 @@ function watchInputs(store) {
     for (const [id, m] of watched) if (m) values[id] = m.get("value");
     return values;
   };
+  // a frame from the kernel (its values lag the sliders during a drag): show the sliders' values again if a
+  // table holds for them
+  store.reconcile = () => {
+    if (store.tables.size) drawAhead(store, current());
+  };
   const changed = (id) => (m, value) => {
     if (m._state_lock && "value" in m._state_lock) return; // the kernel set it: it has drawn it already
-    pending = Object.assign(pending || {}, { [id]: value });
-    flush();
     clearTimeout(settle);
     settle = setTimeout(() => { pending = current(); flush(); }, INPUT_SETTLE_MS);
+    if (store.tables.size && drawAhead(store, current())) return; // drawn here: the kernel follows through ipywidgets
+    pending = Object.assign(pending || {}, { [id]: value });
+    flush();
   };
   const update = async () => {
     const manager = model.widget_manager;

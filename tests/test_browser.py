@@ -451,6 +451,88 @@ def test_last_frame_shows_the_last_value(page, lab):
     assert state["digest"] == k["digest"] == k["again"], (state["digest"], k)
 
 
+_AHEAD_PENDING = (
+    "p = bone_controls._precompute\n"
+    "print(int(p._job is not None or p._wanted() is not None), p.tables_sent, p.disabled is None)"
+)
+
+
+@pytest.mark.browser
+@_on_lab(COMMS_TESTED)
+def test_a_drag_drawn_ahead_shows_the_kernels_scene_at_every_value(page, lab):
+    """Notebook 01 binds its first view with precompute=True: once the controls rest, the page holds a table per
+    slider and draws a drag of θ1 from it, without a round trip; every frame it draws so is the kernel's own scene
+    at that value (the page's checksum of its arrays is the kernel's after the kernel is set to the value), and
+    the drag ends on the kernel's frame of the last value."""
+    lp = _lab.LabPage(page, lab, "notebooks/01_euler_angles_gimbal_lock.ipynb")
+    lp.open()
+    assert not lp.errors(lp.run_all())
+    lp.wait_widgets_rendered()
+    view = lp.views().nth(0)
+    for _ in range(240):
+        pending, made, enabled = lp.kernel_execute(_AHEAD_PENDING).split()[-3:]
+        if pending == "0":
+            break
+        page.wait_for_timeout(250)
+    assert pending == "0" and enabled == "True", (pending, made, enabled)
+    assert int(made) == 4  # θ1, θ2, θ3 and L
+    page.wait_for_function("(v) => v.__ck.ahead().tables === 4", arg=view.element_handle(), timeout=30_000)
+    # every 45th value of θ1, drawn from the table in the page
+    theta1 = lp.kernel_execute("print(bone_controls.sliders['theta1'].model_id)").split()[-1]
+    seen = {}
+    for x in [-180.0, -135.0, -90.0, -45.0, 0.0, 45.0, 90.0, 135.0, 180.0]:
+        s = view.evaluate(
+            "(v, [id, x]) => { const ok = v.__ck.drawAhead({[id]: x}); const st = v.__ck.state();"
+            " return {ok, fromTable: v.__ck.ahead().fromTable, value: v.__ck.copy.store.tag.values['θ1 twist'],"
+            " digest: st.digest, alt: v.__ck.copy.store.alt}; }",
+            [theta1, x],
+        )
+        assert s["ok"] and s["fromTable"] and s["value"] == x, (x, s)
+        seen[x] = s
+    code = (
+        "import json as _j\n_v = bone_controls.view\n_out = []\n"
+        f"for _x in {sorted(seen)!r}:\n"
+        "    bone_controls.set(theta1=_x)\n"
+        "    _out.append([_x, _v._sync.digest(_v._sync.snapshot()), _v.alt_text()])\n"
+        "bone_controls.set(theta1=30.0)\n"
+        "print(_j.dumps(_out))"
+    )
+    kernel = json.loads(lp.kernel_execute(code).strip().splitlines()[-1])
+    for x, digest, alt in kernel:
+        assert seen[x]["digest"] == digest, f"θ1 = {x}: the table's frame is not the kernel's scene"
+        assert seen[x]["alt"] == alt, (seen[x]["alt"], alt)
+    lp.wait_src_settled(0, quiet_s=1.0, timeout_s=60)
+    # a real drag: drawn from the table as the slider moves, and ending on the kernel's frame of the last value
+    handle = lp.slider_handles_near(0).first
+    handle.scroll_into_view_if_needed()
+    box = handle.bounding_box()
+    x0, y0 = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+    drawn0 = view.evaluate("(v) => v.__ck.ahead().drawn")
+    m = page.mouse
+    m.move(x0, y0)
+    m.down()
+    for k in range(40):
+        m.move(x0 + 45 * np.sin(k / 40 * 2 * np.pi), y0)
+        page.wait_for_timeout(20)
+    m.move(x0 + 17, y0)
+    m.up()
+    lp.wait_src_settled(0, quiet_s=1.5, timeout_s=60)
+    drawn = view.evaluate("(v) => v.__ck.ahead().drawn") - drawn0
+    assert drawn >= 5, f"only {drawn} frames of the drag were drawn from the table"
+    readout = _degrees(lp.slider_readout(handle))
+    state = lp.view_state(0)
+    assert state["tag"]["values"]["θ1 twist"] == pytest.approx(readout), (readout, state["tag"])
+    k = json.loads(
+        lp.kernel_execute(
+            "import json as _j\n_v = bone_controls.view\n"
+            "print(_j.dumps({'value': bone_controls.sliders['theta1'].value, 'digest': _v._sync.digest()}))"
+        )
+        .strip()
+        .splitlines()[-1]
+    )
+    assert k["value"] == pytest.approx(readout) and state["digest"] == k["digest"], (k, readout, state["digest"])
+
+
 @pytest.mark.browser
 @_on_lab(["perComm"])
 def test_a_view_turns_and_zooms_from_the_keyboard(page, lab):

@@ -187,6 +187,8 @@ class View(Renderable):
         self._inputs: dict[str, tuple[Any, str]] = {}  # slider model id -> (its Controls, its name): see watch_inputs
         w, h = self.size
         self._sync = None
+        self._frame_source: tuple | None = None  # what bound controls say the next frame is a function of
+        self._precompute: list = []  # the coursekit.viz.ahead.Precompute of controls bound to this view
         if mode == "webgl":
             from .webview import SceneSync, SceneWidget, corner_texts, scalar_bars
 
@@ -194,6 +196,7 @@ class View(Renderable):
             self.image = SceneWidget(size=[w, h], layout=widgets.Layout(width=f"{w}px", height=f"{h}px"))
             self._sync = SceneSync(self.image, self._renderer, self._camera_dict, self._overlays, self._main.call)
             self._sync.on_page_message = self._on_page_message
+            self._sync.on_hello = self._page_said_hello
         else:
             from .widgets import AltImage
 
@@ -321,6 +324,8 @@ class View(Renderable):
         self._dirty = False
         self._pixels_stale = True
         if self._sync is not None:
+            source, self._frame_source = self._frame_source, None
+            self._sync.note_state(*(source or (None,)))
             self._sync.sync(tag=self._tag, alt=self.alt_text())
         else:
             self._render_pixels()
@@ -408,15 +413,22 @@ class View(Renderable):
     def _overlays(self) -> dict:
         return {"texts": self._corner_texts(self._renderer), "bars": self._scalar_bars(self.plotter)}
 
-    def watch_inputs(self, controls: Any) -> None:
+    def _page_said_hello(self) -> None:
+        for p in self._precompute:
+            p.schedule()
+
+    def watch_inputs(self, controls: Any, send: bool = True) -> None:
         """Let the page send the values of ``controls``' sliders as they move (webgl only; ``bind`` calls this).
 
         ipywidgets sends a slider's new value only once the kernel has finished with the last one, so a drag
         reaches the kernel once per round trip (6 values a second on a busy machine). The page also sends each
         value it shows at once, and once more when the drag rests; the kernel draws a frame for it with
-        ``controls.preview``, without setting the slider (whose own value still follows ipywidgets' sync)."""
+        ``controls.preview``, without setting the slider (whose own value still follows ipywidgets' sync).
+        With ``send=False`` the page only watches them (to draw frames computed ahead) and another view sends."""
         if self._sync is None:
             return
+        if not send:
+            self.image.send_inputs = False
         for name, w in controls.sliders.items():
             if controls.previewable(name):
                 self._inputs[w.model_id] = (controls, name)

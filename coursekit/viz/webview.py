@@ -44,6 +44,7 @@ class SceneWidget(anywidget.AnyWidget):
     # model ids of the sliders bound to this view: the page sends their values as they move ("input"), without
     # waiting for ipywidgets' one-message-at-a-time sync, so a drag shows as many frames as the round trip allows
     inputs = traitlets.List(traitlets.Unicode()).tag(sync=True)
+    send_inputs = traitlets.Bool(True).tag(sync=True)  # False: another view of the same controls sends them
 
     @traitlets.default("uid")
     def _uid(self) -> str:
@@ -395,6 +396,13 @@ class SceneSync:
         self.tag: Any = None
         self.alt = ""
         self.input_seq = 0  # the last slider input from the page that the kernel has handled (sent with frames)
+        # What the scene is a function of, sent with each frame: ``epoch`` counts changes that did not come from
+        # bound controls (a cell editing a piece), ``values`` are the slider values (by model id) the scene shows
+        # when it came from controls, else None. Frames ahead (see coursekit.viz.ahead) are valid for one epoch.
+        self.epoch = 1
+        self.state_values: dict | None = None
+        self._fixed: Any = None
+        self.on_hello: Callable[[], None] | None = None  # main thread, after the full frame a new page gets
         self.frames_sent = 0
         self.bytes_sent = 0
         # (time.monotonic(), what, seq) of the last frames sent, acknowledged and held back: for benchmarks
@@ -418,11 +426,30 @@ class SceneSync:
             with self._lock:
                 self._live = True
                 self._in_flight.clear()
-            self.call_on_main(lambda: self.sync(force_full=True))
+            self.call_on_main(self._hello)
         elif kind in ("camera", "pointer", "input") and self.on_page_message is not None:
             self.call_on_main(lambda: self.on_page_message(content))
 
     on_page_message: Callable[[dict], None] | None = None
+
+    def _hello(self) -> None:
+        self.sync(force_full=True)
+        if self.on_hello is not None:
+            self.on_hello()
+
+    @property
+    def live(self) -> bool:
+        """Whether a page has said hello (is drawing this scene)."""
+        return self._live
+
+    def note_state(self, values: dict | None, fixed: Any = None) -> None:
+        """What the scene about to be sent is a function of: the bound controls' slider ``values`` (model id ->
+        widget value) and ``fixed`` (the values of the other controls), or ``values=None`` for a change made
+        elsewhere, which starts a new epoch (no frame computed ahead shows it)."""
+        if values is None or fixed != self._fixed:
+            self.epoch += 1
+        self._fixed = fixed if values is not None else None
+        self.state_values = None if values is None else dict(values)
 
     # -- kernel -> page --------------------------------------------------------------------------------------
     def _room(self) -> bool:
@@ -547,6 +574,7 @@ class SceneSync:
             "tag": self.tag,
             "alt": self.alt,
             "input": self.input_seq,
+            "state": {"epoch": self.epoch, "values": self.state_values},
         }
         camera = self.camera_fn()
         if full or camera != self._camera:
@@ -618,12 +646,46 @@ class SceneSync:
         """The page moved the camera there itself: remember it as sent (a later frame does not send it back)."""
         self._camera = camera
 
+    # -- the scene as the page would be sent it, without sending (frames ahead) --------------------------------
+    def snapshot(self) -> dict:
+        """The scene now, as the page's objects: ``{"objects": {id: (fields, arrays)}, "texts", "bars", "camera",
+        "lights", "background"}`` (what a full frame would carry; nothing is sent or remembered as sent)."""
+        objects = {}
+        for actor in self._actors():
+            if actor.GetMapper() is None:
+                continue
+            base = self._id(actor)
+            prev = self._sent.get(base)
+            cache = prev.cache if prev is not None else {}
+            for oid, fields, arrays in _actor_objects(actor, base, cache):
+                objects[oid] = (fields, arrays)
+        lights, background = self._lights_now()
+        return dict(
+            objects=objects, camera=self.camera_fn(), lights=lights, background=background, **self.overlays_fn()
+        )
+
+    def send_ahead(self, parts: list[tuple[dict, list]]) -> int:
+        """Send a table of frames ahead (its messages, each with its buffers); returns the bytes sent."""
+        n = 0
+        for msg, buffers in parts:
+            self.widget.send(dict(msg, type="ahead"), buffers=buffers)
+            n += sum(memoryview(b).nbytes for b in buffers)
+        self.bytes_sent += n
+        self.log.append((time.monotonic(), "ahead", self.seq))
+        return n
+
     # -- what the page should be showing ---------------------------------------------------------------------
-    def digest(self) -> int:
-        """The checksum of the scene as last sent (what a page that acknowledged it shows; see ``digest_words``)."""
+    def digest(self, snapshot: dict | None = None) -> int:
+        """The checksum of the scene as last sent (what a page that acknowledged it shows; see ``digest_words``),
+        or of a :meth:`snapshot` of it."""
+        objects = (
+            self._objects
+            if snapshot is None
+            else {oid: {"fields": f, "arrays": a} for oid, (f, a) in snapshot["objects"].items()}
+        )
         parts = []
-        for oid in sorted(self._objects):
-            o = self._objects[oid]
+        for oid in sorted(objects):
+            o = objects[oid]
             if o["fields"].get("visible") is False:
                 continue
             for name in ("positions", "colors"):

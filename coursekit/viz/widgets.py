@@ -58,6 +58,10 @@ _ALL_CONTROLS: "weakref.WeakSet[Controls]" = weakref.WeakSet()
 
 
 _SERIAL = itertools.count()
+# A value the page drew from a table of frames ahead (bind(precompute=True)) reaches the kernel through
+# ipywidgets while the drag goes on; the kernel applies the last of them once they rest this long, and sends that
+# one frame, instead of a frame per value the page has drawn already (each costs the server and the page).
+DEFER_S = 0.2
 
 
 def all_controls() -> list["Controls"]:
@@ -262,6 +266,7 @@ class Controls:
         *,
         layout: str = "right",
         call_now: bool = True,
+        precompute: bool = False,
     ) -> None:
         self.views = tuple(views)
         self.update_fn = update_fn
@@ -301,10 +306,17 @@ class Controls:
             raise ValueError(f"layout must be 'right' or 'below', got {layout!r}")
         for w in self.sliders.values():
             w.observe(self._on_change, names="value")
+        first = True
         for v in self.views:
             if getattr(v, "renderer", None) == "webgl":
-                v.watch_inputs(self)  # one view's page is enough to send the values
-                break
+                v.watch_inputs(self, send=first)  # one view's page is enough to send the values
+                first = False
+        self._precompute = None
+        self._deferred: Any = None  # the apply of slider values a page drew ahead (see _on_change)
+        if precompute and all(getattr(v, "renderer", None) == "webgl" for v in self.views):
+            from .ahead import Precompute
+
+            self._precompute = Precompute(self)
         self._serial = next(_SERIAL)
         _ALL_CONTROLS.add(self)
         if call_now:
@@ -385,6 +397,13 @@ class Controls:
 
     def _on_change(self, change: dict) -> None:
         self.arrivals.append((time.monotonic(), threading.current_thread().name))
+        pc = self._precompute
+        if pc is not None and "value" in (getattr(change["owner"], "_property_lock", None) or {}):
+            name = next((n for n, w in self.sliders.items() if w is change["owner"]), None)
+            if name is not None and pc.covers(name, change["new"]):
+                # from the page, which drew this value from its table already: draw when the drag rests
+                self._main.call(self._defer_apply)
+                return
         if self._main.is_current():
             self.apply()
             return
@@ -395,6 +414,15 @@ class Controls:
         if not self._main.call_later_on_main(self._apply_pending):
             with self._lock:
                 self._pending = False
+
+    def _defer_apply(self) -> None:
+        if self._deferred is not None:
+            self._deferred.cancel()
+        self._deferred = self._main.loop.call_later(DEFER_S, self._apply_deferred)
+
+    def _apply_deferred(self) -> None:
+        self._deferred = None
+        self._apply_pending()
 
     def _apply_pending(self) -> None:
         with self._lock:
@@ -420,19 +448,34 @@ class Controls:
             self._show_error(None)
             self.apply_count += 1
             self._applied = {name: self._value(name) for name in self.sliders}
-            text = self.state_text()
-            tag = {
-                "values": {
-                    (getattr(w, "description", "") or name).strip(): _plain(self._value(name))
-                    for name, w in self.sliders.items()
-                },
-                "apply": self.apply_count,
-            }
+            text, tag = self.state_text(), self.frame_tag()
+            source = self._frame_source() if self._precompute is not None else None
             for v in self.views:
                 setter = getattr(v, "set_controls_state", None)
                 if setter is not None:
                     setter(text, tag)  # the view's text alternative names these values; its frame carries them
+                if source is not None:
+                    v._frame_source = source
                 v.request_render()  # inside hold(): marks dirty; leaving hold() renders once
+        if self._precompute is not None:
+            self._precompute.schedule()
+
+    def frame_tag(self) -> dict:
+        """What a frame of these controls carries to the page: the values it shows, by label, and which apply."""
+        return {
+            "values": {
+                (getattr(w, "description", "") or name).strip(): _plain(self._value(name))
+                for name, w in self.sliders.items()
+            },
+            "apply": self.apply_count,
+        }
+
+    def _frame_source(self) -> tuple[dict, tuple]:
+        """What the scene is now a function of, for frames ahead: the numeric sliders' values by model id, and the
+        other controls' values."""
+        values = {w.model_id: self._value(n) for n, w in self.sliders.items() if self.previewable(n)}
+        fixed = tuple((n, repr(self._value(n))) for n in self.sliders if not self.previewable(n))
+        return values, fixed
 
     def _show_error(self, exc: BaseException | None) -> None:
         if exc is None:
@@ -474,6 +517,7 @@ def bind(
     *,
     layout: str = "right",
     call_now: bool = True,
+    precompute: bool = False,
     **controls: widgets.ValueWidget,
 ) -> Controls:
     """Bind widgets to ``update_fn`` and view(s): each change calls ``update_fn(**values)``, then renders once.
@@ -482,6 +526,10 @@ def bind(
     ``controls``: keyword = widget with a ``value`` (sliders, checkboxes, dropdowns, ...); the keyword is the
     argument name ``update_fn`` receives. ``call_now``: apply once immediately so the view matches the widgets.
     ``layout``: ``"right"`` (controls beside the views) or ``"below"``.
+    ``precompute``: ``update_fn`` is a function of the controls alone (the same values give the same scene), so
+    once the controls rest the kernel computes every value of each numeric slider ahead and the page draws a drag
+    by itself (:mod:`coursekit.viz.ahead`); only for 3D views drawn by the page (with the image renderer it does
+    nothing). An ``update_fn`` found to give different scenes for the same values turns it off, with a warning.
     """
     views = [view] if isinstance(view, Renderable) else list(view) if isinstance(view, (list, tuple)) else None
     if not views or not all(isinstance(v, Renderable) for v in views):
@@ -499,7 +547,16 @@ def bind(
         raise TypeError(f"update_fn cannot take the controls {', '.join(controls)} as keywords: {exc}") from None
     except ValueError:  # no signature (a builtin): find out when it is called
         pass
-    return Controls(views, update_fn, controls, layout=layout, call_now=call_now)
+    if not isinstance(precompute, bool):
+        raise TypeError(f"precompute must be True or False, got {precompute!r}")
+    if precompute:
+        plots = [type(v).__name__ for v in views if not hasattr(v, "_sync")]
+        if plots:
+            raise ValueError(
+                "precompute=True computes frames of 3D views ahead, and the page draws them without the kernel: "
+                f"a {plots[0]} bound beside them would lag behind; bind it separately or without precompute"
+            )
+    return Controls(views, update_fn, controls, layout=layout, call_now=call_now, precompute=precompute)
 
 
 def side_by_side(*items: Any) -> widgets.HBox:
