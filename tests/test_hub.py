@@ -43,9 +43,9 @@ COURSE_DIR = "coursekit-course"  # where nbgitpuller puts the course in each hom
 STUDENTS = {"ada": "perComm", "grace": "disabled", "alan": "perCommTarget"}
 DRAG_PX = {"ada": 15.0, "grace": -15.0, "alan": 30.0}  # the slider spans 360° in about 150 px
 DRAG_SECONDS = 5.0  # a steady back-and-forth drag, all three at once, ending at DRAG_PX from the start
-# deploy/config.yaml's CPU guarantee is sized for 15 frames a second of a dragging student at the CPU per frame
-# measured here; that figure moves with the load (more slider messages per frame when frames are slow), so the
-# test holds the guarantee to a floor with room for that: it must at least cover 10 frames a second.
+# deploy/config.yaml's CPU guarantee is sized for a dragging student as measured here; the server's CPU per frame
+# moves with the load (more slider messages per frame when frames are slow), so the test holds the guarantee to a
+# floor with room for that: it must at least cover the server's part of 10 frames a second and the kernel's own.
 FLOOR_FRAMES_PER_S = 10
 MOVES_PER_S = 36  # pointer moves a second while dragging, as a hand gives (notes/stack.md)
 # What notebook 01 calls its first controls and view (cell 3); the kernel-side checks read them.
@@ -59,7 +59,9 @@ _slider = bone_controls.sliders["theta1"]
 bone_controls.apply()  # the scene again, at the current slider values
 print(_j.dumps({"user": _o.environ.get("JUPYTERHUB_USER"), "description": _slider.description,
                 "value": _slider.value, "shown": _before, "rerendered": _view._sync.digest(),
-                "renderer": _view.renderer}))
+                "renderer": _view.renderer,
+                "ahead_s": sum(e[-1] for e in bone_controls._precompute.log
+                               if isinstance(e[-1], float) and e[0] >= T0)}))
 """
 
 pytestmark = [pytest.mark.browser, pytest.mark.hub]
@@ -199,6 +201,7 @@ class _Student(threading.Thread):
         box = handle.bounding_box()
         x0, y0 = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
         lp.count_frames(0)
+        kernel_t0 = lp.kernel_execute("import time as _t\nprint(_t.monotonic())").split()[-1]
         self.barrier.wait()  # the test reads CPU counters now
 
         # 3. drag, the three at the same time: out and back twice, ending DRAG_PX from the start
@@ -230,7 +233,7 @@ class _Student(threading.Thread):
         changed, how = _lab.frames_differ(before["rgb"], after["rgb"])
         assert changed, f"{name}: the view did not change after the drag: {how}"
         assert r["readout"] != r["readout0"], f"{name}: the slider did not move"
-        k = json.loads(lp.kernel_execute(KERNEL_CHECK).strip().splitlines()[-1])
+        k = json.loads(lp.kernel_execute(KERNEL_CHECK.replace("T0", kernel_t0)).strip().splitlines()[-1])
         state = lp.view_state(0)
         r["kernel"], r["rgb"], r["sha"] = k, after["rgb"], hashlib.sha256(after["bytes"]).hexdigest()
         assert k["renderer"] == "webgl" and state is not None, (k, state)
@@ -290,6 +293,8 @@ def test_three_students_at_once_each_see_their_own_view(hub):
             "fps_seen": round(r["frames"] / r["drag_s"], 1),
             "kernel_cpu_s": round(cpu["kernel"], 2),
             "server_cpu_s": round(cpu["server"], 2),
+            # the kernel's CPU time on tables of frames ahead (bind(precompute=True)) finished since the drag began
+            "kernel_ahead_s": round(r["kernel"]["ahead_s"], 2),
             "kernel_cpu_ms_per_frame": round(1000 * cpu["kernel"] / max(r["frames"], 1), 1),
             "server_cpu_ms_per_frame": round(1000 * cpu["server"] / max(r["frames"], 1), 1),
             "cores_while_dragging": round((cpu["kernel"] + cpu["server"]) / r["settled_s"], 2),
@@ -313,8 +318,13 @@ def test_three_students_at_once_each_see_their_own_view(hub):
     assert peak < guarantee, (
         f"a student peaked at {peak / 2**20:.0f} MiB, above the guarantee {guarantee / 2**20:.0f} MiB"
     )
-    per_frame = max(st["kernel_cpu_ms_per_frame"] + st["server_cpu_ms_per_frame"] for st in report["students"].values())
-    needed = per_frame / 1000 * FLOOR_FRAMES_PER_S
-    assert needed <= float(CONFIG["singleuser"]["cpu"]["guarantee"]), (
-        f"{FLOOR_FRAMES_PER_S} frames/s at {per_frame:.1f} ms of CPU each need {needed:.2f} CPU, above the guarantee"
-    )
+    # CPU: the server relays each value of a drag (per frame seen, at the floor's rate); the kernel draws the values
+    # the page could not draw from its tables and makes the tables again once the controls rest (bind(precompute=
+    # True)): its whole CPU time over the time the drag took to settle
+    for n, st in report["students"].items():
+        kernel = st["kernel_cpu_s"] / students[n].result["settled_s"]
+        needed = st["server_cpu_ms_per_frame"] / 1000 * FLOOR_FRAMES_PER_S + kernel
+        assert needed <= float(CONFIG["singleuser"]["cpu"]["guarantee"]), (
+            f"{n}: {FLOOR_FRAMES_PER_S} frames/s at {st['server_cpu_ms_per_frame']:.1f} ms of the server's CPU each "
+            f"and the kernel's {kernel:.2f} CPU need {needed:.2f} CPU, above the guarantee"
+        )

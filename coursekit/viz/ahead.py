@@ -207,7 +207,7 @@ class _Job:
 
     def run(self, until: float) -> bool:
         """Work until ``until`` (perf_counter), then put the scene back; True when the table is complete."""
-        t0 = time.perf_counter()
+        t0 = time.thread_time()
         views = self.owner.views
         with contextlib.ExitStack() as stack:
             for v in views:
@@ -238,7 +238,7 @@ class _Job:
                 again = [v._sync.snapshot() for v in views] if self.refs is not None else None
                 for v in views:
                     v._dirty = False  # nothing to send: the scene is back where the page has it
-                self.seconds += time.perf_counter() - t0
+                self.seconds += time.thread_time() - t0  # CPU time of the main thread
             if again is not None and not all(_same_snapshot(a, b) for a, b in zip(self.refs, again)):
                 raise _NotPure()
         return self.i >= len(self.values)
@@ -272,7 +272,7 @@ class Precompute:
         self._done: dict[str, tuple] = {}  # slider name -> the key its table (or its failure) was made for
         self._sent: dict[str, tuple] = {}  # slider name -> the key of the table the page has
         self.tables_sent = 0
-        # (time.monotonic(), slider, values, bytes, seconds of work or the reason there is no table): for tests
+        # (time.monotonic(), slider, values, bytes, CPU seconds of work or the reason there is no table): for tests
         self.log: collections.deque = collections.deque(maxlen=256)
         for v in self.views:
             v._precompute.append(self)
