@@ -2,10 +2,12 @@
 
 Run:  make benchmark   (or  .venv/bin/python benchmarks/browser.py [--seconds 5] [--json out.json] [case ...])
 
-For each case the notebook is opened and run in Lab, then the first slider next to its first 3D view is dragged
-steadily back and forth (36 pointer moves a second, as a hand gives) for a few seconds, and then the view itself
-(a camera drag). Measured in the page: the frames the view shows per second, and for each frame the latency from
-the input it shows (the moment the slider's readout first showed that value, or the pointer move of a camera
+For each case the notebook is opened and run in Lab; once the kernel has made its tables of frames ahead
+(``bind(precompute=True)``, coursekit.viz.ahead) the first slider next to its first 3D view is dragged steadily
+back and forth about the middle of its track (36 pointer moves a second, as a hand gives, far enough that every
+move passes a value) for a few seconds, and then the view itself (a camera drag). Measured in the page: the
+frames the view shows per second beside the values the slider passed per second, and for each frame the latency
+from the input it shows (the moment the slider's readout first showed that value, or the pointer move of a camera
 drag) to the frame; in the kernel: its CPU time per frame shown. Cases: notebooks 01, 03 and 07 (their first
 view) and one view of a 100k-triangle surface, each with coursekit's two renderers, ``webgl`` (the page draws;
 the default) and ``image`` (JPEG frames from the kernel: the design before), beside a plain pyvista +
