@@ -33,6 +33,8 @@ from typing import Any
 import ipywidgets as widgets
 import numpy as np
 
+from .webview import _same as _same_array  # two arrays (or Nones) alike: shape, dtype and values
+
 __all__ = ["Precompute", "slider_values", "MAX_VALUES", "MAX_BYTES", "QUIET_S", "SLICE_S"]
 
 MAX_VALUES = 1001  # values of one slider (an angle slider of 1° steps has 361)
@@ -58,12 +60,6 @@ def slider_values(slider: widgets.ValueWidget) -> list:
 
 class _NotTabulable(Exception):
     """The slider changes more than objects' fields and arrays (the camera, the set of objects, ...)."""
-
-
-def _same_array(a, b) -> bool:
-    if a is None or b is None:
-        return a is None and b is None
-    return a.shape == b.shape and a.dtype == b.dtype and np.array_equal(a, b)
 
 
 def _same_snapshot(a: dict, b: dict) -> bool:
