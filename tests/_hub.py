@@ -97,7 +97,7 @@ class Hub(ServerProcess):
         super().__init__(self.work_dir / "jupyterhub.log", startup_timeout)
         self.students = dict(students)
         self.default_url = default_url  # where a student's server opens (deploy/config.yaml: nbgitpuller)
-        self.port, self.hub_port, self.proxy_api_port = (_lab.free_port() for _ in range(3))
+        self._pick_ports()
         self.token = secrets.token_hex(24)  # a service's token with the scopes the test needs
 
     @property
@@ -177,11 +177,18 @@ class Hub(ServerProcess):
         self.work_dir.mkdir(parents=True, exist_ok=True)
         self._write_user_settings()
         cfg = self.work_dir / "jupyterhub_config.py"
-        cfg.write_text(self.config())
         env = {k: v for k, v in os.environ.items() if not k.startswith(("JUPYTER", "JPY_", "CONFIGPROXY"))}
         env["PATH"] = os.pathsep.join([str(BIN), str(CHP.parent), env.get("PATH", "/usr/bin:/bin")])
-        self.launch([sys.executable, "-m", "jupyterhub", "-f", str(cfg)], self.work_dir, env)
+
+        def prepare() -> tuple[list[str], Path, dict]:
+            cfg.write_text(self.config())  # with the ports of this attempt
+            return [sys.executable, "-m", "jupyterhub", "-f", str(cfg)], self.work_dir, env
+
+        self.launch_on_free_ports(prepare, self._pick_ports)
         return self
+
+    def _pick_ports(self) -> None:
+        self.port, self.hub_port, self.proxy_api_port = (_lab.free_port() for _ in range(3))
 
     def ready(self) -> bool:
         return "version" in self.api("GET", "", timeout=2)

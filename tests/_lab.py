@@ -344,14 +344,11 @@ class LabServer(ServerProcess):
         server's bind; the server, started with ``port_retries=0``, then exits saying so, and it is started again
         on a new port (at most three times)."""
         env = self._prepare()
-        for attempt in range(3):
-            try:
-                self.launch(self.command(), self.root_dir, env)
-                return self
-            except RuntimeError:
-                if attempt == 2 or f"The port {self.port} is already in use" not in self.log_tail():
-                    raise
-                self.port = free_port()
+
+        def new_port() -> None:
+            self.port = free_port()
+
+        self.launch_on_free_ports(lambda: (self.command(), self.root_dir, env), new_port)
         return self
 
     def ready(self) -> bool:

@@ -14,6 +14,7 @@ import time
 import urllib.error
 import urllib.request
 from pathlib import Path
+from typing import Callable
 
 # What a server that is not up yet answers with: keep polling. An answer that is not HTTP at all
 # (http.client.HTTPException) is another process on the port, such as a kernel's zmq socket that took it between
@@ -57,6 +58,7 @@ class ServerProcess:
     def launch(self, command: list[str], cwd: Path, env: dict) -> None:
         """Start ``command`` in a session of its own and wait until :meth:`ready`; on any failure, stop what was
         started and raise with the log's tail."""
+        offset = self.log_size()
         try:
             self._log_file = open(self.log_path, "ab")
             self.proc = subprocess.Popen(
@@ -73,6 +75,8 @@ class ServerProcess:
             while time.monotonic() < deadline:
                 if self.proc.poll() is not None:
                     raise RuntimeError(f"{self.what} exited with {self.proc.returncode}; log:\n{self.log_tail()}")
+                if self.port_taken(self.log_since(offset)):  # e.g. the proxy's listen failed but the hub runs on
+                    raise RuntimeError(f"{self.what} could not bind a port it was given; log:\n{self.log_tail()}")
                 try:
                     if self.ready():
                         return
@@ -83,8 +87,31 @@ class ServerProcess:
                 f"{self.what} did not answer in {self.startup_timeout:.0f} s ({last}); log:\n{self.log_tail()}"
             )
         except BaseException:
-            self.stop()
+            self.stop(polite=False)
             raise
+
+    # what a server (Jupyter, JupyterHub, node's configurable-http-proxy) logs when a port it was given is taken
+    PORT_TAKEN = ("is already in use", "Address already in use", "EADDRINUSE")
+
+    def launch_on_free_ports(
+        self, prepare: Callable[[], tuple[list[str], Path, dict]], new_ports: Callable[[], None], attempts: int = 3
+    ) -> None:
+        """:meth:`launch` what ``prepare()`` returns (command, cwd, env); if the server exits because a port it was
+        given is taken (another process bound it between ``free_port()`` and the server's bind: a kernel's zmq
+        socket, say), ``new_ports()`` picks others and it is started again, at most ``attempts`` times."""
+        for attempt in range(attempts):
+            offset = self.log_size()
+            try:
+                self.launch(*prepare())
+                return
+            except RuntimeError:
+                if attempt == attempts - 1 or not self.port_taken(self.log_since(offset)):
+                    raise
+                new_ports()
+
+    def port_taken(self, log: str) -> bool:
+        """Whether ``log`` says a port the server was given is taken."""
+        return any(s in log for s in self.PORT_TAKEN)
 
     @contextlib.contextmanager
     def running(self, keep_log: Path):
@@ -110,13 +137,15 @@ class ServerProcess:
         except Exception:
             return []
 
-    def stop(self) -> None:
+    def stop(self, polite: bool = True) -> None:
         """Stop the server, its process group, and every process it started (kernels and single-user servers
-        run in sessions of their own, so they are remembered by pid first)."""
+        run in sessions of their own, so they are remembered by pid first); ``polite=False`` skips
+        :meth:`before_stop` (a server that never answered has nothing to shut down through its API)."""
         if self.proc is None:
             return
         if self.proc.poll() is None:
-            self.before_stop()
+            if polite:
+                self.before_stop()
             children = self.descendants()
             try:
                 os.killpg(self.proc.pid, signal.SIGTERM)

@@ -328,3 +328,29 @@ def test_three_students_at_once_each_see_their_own_view(hub):
             f"{n}: {FLOOR_FRAMES_PER_S} frames/s at {st['server_cpu_ms_per_frame']:.1f} ms of the server's CPU each "
             f"and the kernel's {kernel:.2f} CPU need {needed:.2f} CPU, above the guarantee"
         )
+
+
+def test_a_hub_whose_port_was_taken_after_it_was_chosen_starts_on_others(tmp_path, monkeypatch):
+    """free_port() closes its socket, so another process can take the port before the proxy binds it: the proxy
+    then fails with EADDRINUSE, the hub exits, and the harness starts it again on new ports (as LabServer does)."""
+    import socket
+
+    reason = _hub.hub_unavailable_reason()
+    if reason:
+        _lab.skip_or_fail(f"the JupyterHub test cannot run: {reason}")
+    squatter = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
+    squatter.bind(("127.0.0.1", 0))
+    squatter.listen(8)
+    taken = squatter.getsockname()[1]
+    ports = iter([taken])
+    real_free_port = _lab.free_port
+    monkeypatch.setattr(_lab, "free_port", lambda: next(ports, None) or real_free_port())
+    try:
+        hub = _hub.Hub(tmp_path / "hub", {"ada": "disabled"}, startup_timeout=90)
+        assert hub.port == taken
+        with hub.running(tmp_path / "jupyterhub.log"):
+            assert hub.port != taken and "version" in hub.api("GET", "")
+        log = (tmp_path / "jupyterhub.log").read_text()
+        assert any(s in log for s in hub.PORT_TAKEN), log[-2000:]
+    finally:
+        squatter.close()
