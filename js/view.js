@@ -49,6 +49,16 @@ function typed(buffers, index, Kind) {
   return new Kind(bytes);
 }
 
+// The arrays an object's spec carries, by name, as typed arrays (null: the array was removed).
+const ARRAY_KINDS = { positions: Float32Array, index: Uint32Array, colors: Uint8Array };
+
+function specArrays(spec, buffers) {
+  const out = {};
+  const a = spec.arrays || {};
+  for (const [name, Kind] of Object.entries(ARRAY_KINDS)) if (name in a) out[name] = typed(buffers, a[name], Kind);
+  return out;
+}
+
 function makeStore(model) {
   const store = {
     objects: new Map(), // id -> {spec fields, arrays, version}
@@ -95,12 +105,7 @@ function decodeSpecs(specs, buffers) {
   for (const spec of specs || []) {
     const fields = {};
     for (const [k, v] of Object.entries(spec)) if (k !== "id" && k !== "arrays") fields[k] = v;
-    const arrays = {};
-    const a = spec.arrays || {};
-    if ("positions" in a) arrays.positions = typed(buffers, a.positions, Float32Array);
-    if ("index" in a) arrays.index = typed(buffers, a.index, Uint32Array);
-    if ("colors" in a) arrays.colors = typed(buffers, a.colors, Uint8Array);
-    out.set(spec.id, { fields, arrays });
+    out.set(spec.id, { fields, arrays: specArrays(spec, buffers) });
   }
   return out;
 }
@@ -206,10 +211,7 @@ function applyPatch(store, msg, buffers) {
       if (k === "arrays") continue;
       o[k] = v;
     }
-    const a = spec.arrays || {};
-    if ("positions" in a) { o.positions = typed(buffers, a.positions, Float32Array); o.geometryVersion++; }
-    if ("index" in a) { o.index = typed(buffers, a.index, Uint32Array); o.geometryVersion++; }
-    if ("colors" in a) { o.colors = typed(buffers, a.colors, Uint8Array); o.geometryVersion++; }
+    for (const [name, a] of Object.entries(specArrays(spec, buffers))) { o[name] = a; o.geometryVersion++; }
     o.version++;
   }
   if (msg.camera) { store.camera = msg.camera; store.cameraVersion++; }

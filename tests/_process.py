@@ -18,7 +18,8 @@ from typing import Callable
 
 # What a server that is not up yet answers with: keep polling. An answer that is not HTTP at all
 # (http.client.HTTPException) is another process on the port, such as a kernel's zmq socket that took it between
-# free_port() and the server's bind: the server then exits, and its start says so (LabServer picks a new port).
+# free_port() and the server's bind: the server then exits, and its start says so (launch_on_free_ports picks
+# new ports).
 NOT_YET = (OSError, urllib.error.URLError, ValueError, http.client.HTTPException)
 
 

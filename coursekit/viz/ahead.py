@@ -192,9 +192,7 @@ class _Job:
         c._override = widget_values
         try:
             c.update_fn(**c.values())
-            text, tag = c.state_text(), c.frame_tag()
-            for v in self.owner.views:
-                v.set_controls_state(text, tag)
+            c.tell_views()
             return True
         except Exception:  # that value shows its error when the kernel draws it: no entry for it
             return False
@@ -265,8 +263,8 @@ class Precompute:
         self.disabled: str | None = None if self.views else "no view drawn by the page"
         self._timer: Any = None
         self._job: _Job | None = None
-        self._done: dict[str, tuple] = {}  # slider name -> the key its table (or its failure) was made for
-        self._sent: dict[str, tuple] = {}  # slider name -> the key of the table the page has
+        # slider name -> (the key its table was made for, whether the page has it: False if none could be made)
+        self._done: dict[str, tuple[tuple, bool]] = {}
         self.tables_sent = 0
         # (time.monotonic(), slider, values, bytes, CPU seconds of work or the reason there is no table): for tests
         self.log: collections.deque = collections.deque(maxlen=256)
@@ -282,8 +280,7 @@ class Precompute:
 
     def covers(self, name: str, value: Any) -> bool:
         """Whether the page holds a table for slider ``name`` as the controls are now, with ``value`` in it."""
-        key = self._sent.get(name)
-        if key is None or self.disabled or key != self._key(name):
+        if self.disabled or self._done.get(name) != (self._key(name), True):
             return False
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             return False
@@ -302,7 +299,7 @@ class Precompute:
     def _wanted(self) -> str | None:
         c = self.controls
         for name in c.sliders:
-            if c.previewable(name) and self._done.get(name) != self._key(name):
+            if c.previewable(name) and self._done.get(name, (None,))[0] != self._key(name):
                 return name
         return None
 
@@ -351,13 +348,12 @@ class Precompute:
             for j, v in enumerate(self.views):
                 sent += v._sync.send_ahead(job.messages(j))
             self.tables_sent += 1
-            self._sent[job.name] = job.key
             self._finish(job, None, sent)
             return
         self._timer = c._main.loop.call_later(0.0, self._step)
 
     def _finish(self, job: _Job, reason: str | None, sent: int = 0) -> None:
-        self._done[job.name] = job.key
+        self._done[job.name] = (job.key, reason is None)
         self._job = None
         self.log.append((time.monotonic(), job.name, len(job.values), sent, reason or round(job.seconds, 3)))
         self._timer = self.controls._main.loop.call_later(0.0, self._step)  # the next slider, if any

@@ -392,11 +392,13 @@ class View(Renderable):
             parts.append(self._controls_text)
         return ". ".join(p.rstrip(". ") for p in parts if p) + "."
 
-    def set_controls_state(self, text: str, tag: Any = None) -> None:
+    def set_controls_state(self, text: str, tag: Any = None, source: tuple | None = None) -> None:
         """What the bound controls say now (``bind`` calls this before each frame): part of the text alternative;
-        ``tag`` travels with the frame (the page records which values each frame shows)."""
+        ``tag`` travels with the frame (the page records which values each frame shows); ``source`` is what the
+        next frame is a function of, for frames ahead (see :meth:`SceneSync.note_state`), else None."""
         self._controls_text = str(text)
         self._tag = tag
+        self._frame_source = source
 
     # -- the page (webgl) -----------------------------------------------------------------------------------
     def _camera_dict(self) -> dict:

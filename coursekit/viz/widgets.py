@@ -448,17 +448,20 @@ class Controls:
             self._show_error(None)
             self.apply_count += 1
             self._applied = {name: self._value(name) for name in self.sliders}
-            text, tag = self.state_text(), self.frame_tag()
-            source = self._frame_source() if self._precompute is not None else None
+            self.tell_views(self._frame_source() if self._precompute is not None else None)
             for v in self.views:
-                setter = getattr(v, "set_controls_state", None)
-                if setter is not None:
-                    setter(text, tag)  # the view's text alternative names these values; its frame carries them
-                if source is not None:
-                    v._frame_source = source
                 v.request_render()  # inside hold(): marks dirty; leaving hold() renders once
         if self._precompute is not None:
             self._precompute.schedule()
+
+    def tell_views(self, source: tuple | None = None) -> None:
+        """Give every view the controls' values as they are now: in words (its text alternative names them) and
+        as the tag its next frame carries, with what that frame is a function of (``source``, for frames ahead)."""
+        text, tag = self.state_text(), self.frame_tag()
+        for v in self.views:
+            setter = getattr(v, "set_controls_state", None)
+            if setter is not None:
+                setter(text, tag, source)
 
     def frame_tag(self) -> dict:
         """What a frame of these controls carries to the page: the values it shows, by label, and which apply."""
@@ -550,7 +553,7 @@ def bind(
     if not isinstance(precompute, bool):
         raise TypeError(f"precompute must be True or False, got {precompute!r}")
     if precompute:
-        plots = [type(v).__name__ for v in views if not hasattr(v, "_sync")]
+        plots = [type(v).__name__ for v in views if isinstance(v, PlotView)]
         if plots:
             raise ValueError(
                 "precompute=True computes frames of 3D views ahead, and the page draws them without the kernel: "
@@ -642,7 +645,7 @@ class PlotView(Renderable):
             text = text.rstrip(".") + ". " + self._controls_text + "."
         return text
 
-    def set_controls_state(self, text: str, tag: Any = None) -> None:
+    def set_controls_state(self, text: str, tag: Any = None, source: tuple | None = None) -> None:
         self._controls_text = str(text)
 
     def frame(self) -> np.ndarray:
