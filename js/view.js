@@ -10,6 +10,7 @@
 // student needs no npm. Nothing is fetched from the network.
 
 import {
+  Box3,
   BufferAttribute,
   BufferGeometry,
   Color,
@@ -36,6 +37,86 @@ import { LineMaterial } from "three/examples/jsm/lines/LineMaterial.js";
 ColorManagement.enabled = false;
 
 const MAX_LIGHTS = 8;
+
+// Line segments for three.js's LineMaterial (screen-space widths, round caps), without instancing. three.js's
+// LineSegmentsGeometry draws each segment as an instance of an 8-corner template; in a software WebGL
+// (SwiftShader: Chromium without a GPU) every instance costs its own setup, about 13 us: 07's 1500 wireframe edges
+// took 19.6 ms of a 25 ms frame. Here every segment's corners are written out, each carrying the segment's ends
+// as ordinary attributes under the names LineMaterial's shader reads (instanceStart, ...): the same shader, one
+// plain indexed draw (7.6 ms). A line no wider than a device pixel gets only the template's middle quad: its round
+// caps would reach half a pixel past the ends, as VTK's one-pixel lines do not (4.0 ms). Past MAX_FLAT_SEGMENTS
+// memory would outweigh the gain, and LineSegmentsGeometry's instancing is used.
+const SEGMENT_TEMPLATES = {
+  capped: {
+    corners: [-1, 2, 0, 1, 2, 0, -1, 1, 0, 1, 1, 0, -1, 0, 0, 1, 0, 0, -1, -1, 0, 1, -1, 0],
+    uvs: [-1, 2, 1, 2, -1, 1, 1, 1, -1, -1, 1, -1, -1, -2, 1, -2],
+    index: [0, 2, 1, 2, 3, 1, 2, 4, 3, 4, 5, 3, 4, 6, 5, 6, 7, 5],
+  },
+  thin: { corners: [-1, 1, 0, 1, 1, 0, -1, 0, 0, 1, 0, 0], uvs: [-1, 1, 1, 1, -1, -1, 1, -1], index: [0, 2, 1, 2, 3, 1] },
+};
+const MAX_FLAT_SEGMENTS = 65536;
+
+// per corner, its segment's start and end (3 floats each, from 6 per segment)
+function spreadEnds(pairs, n, k, start, end) {
+  for (let s = 0; s < n; s++) {
+    const a = 6 * s;
+    for (let v = 0; v < k; v++) {
+      const o = 3 * (k * s + v);
+      start[o] = pairs[a]; start[o + 1] = pairs[a + 1]; start[o + 2] = pairs[a + 2];
+      end[o] = pairs[a + 3]; end[o + 1] = pairs[a + 4]; end[o + 2] = pairs[a + 5];
+    }
+  }
+}
+
+function flatSegments(n, template, withColors) {
+  const t = SEGMENT_TEMPLATES[template];
+  const k = t.corners.length / 3;
+  const m = t.index.length;
+  const g = new BufferGeometry();
+  const corners = new Float32Array(3 * k * n);
+  const uvs = new Float32Array(2 * k * n);
+  const index = k * n > 65535 ? new Uint32Array(m * n) : new Uint16Array(m * n);
+  for (let s = 0; s < n; s++) {
+    corners.set(t.corners, 3 * k * s);
+    uvs.set(t.uvs, 2 * k * s);
+    for (let i = 0; i < m; i++) index[m * s + i] = t.index[i] + k * s;
+  }
+  g.setIndex(new BufferAttribute(index, 1));
+  g.setAttribute("position", new BufferAttribute(corners, 3));
+  g.setAttribute("uv", new BufferAttribute(uvs, 2));
+  const names = withColors ? ["instanceStart", "instanceEnd", "instanceColorStart", "instanceColorEnd"]
+    : ["instanceStart", "instanceEnd"];
+  for (const name of names) g.setAttribute(name, new BufferAttribute(new Float32Array(3 * k * n), 3));
+  g.userData.flat = { n, template, withColors, k };
+  return g;
+}
+
+// The geometry for these segments (6 floats each) and colours (3 bytes a point, or null): `old` rewritten in
+// place when it has the same count and template, else a new one.
+function segmentsGeometry(old, positions, colors, template, maxFlat = MAX_FLAT_SEGMENTS) {
+  const n = positions.length / 6;
+  const unit = colors ? Float32Array.from(colors, (c) => c / 255) : null;
+  if (n > maxFlat) {
+    const g = new LineSegmentsGeometry();
+    g.setPositions(positions);
+    if (unit) g.setColors(unit);
+    return g;
+  }
+  const f = old && old.userData.flat;
+  const same = f && f.n === n && f.template === template && f.withColors === !!colors;
+  const g = same ? old : flatSegments(n, template, !!colors);
+  const a = g.attributes;
+  const k = g.userData.flat.k;
+  spreadEnds(positions, n, k, a.instanceStart.array, a.instanceEnd.array);
+  a.instanceStart.needsUpdate = a.instanceEnd.needsUpdate = true;
+  if (unit) {
+    spreadEnds(unit, n, k, a.instanceColorStart.array, a.instanceColorEnd.array);
+    a.instanceColorStart.needsUpdate = a.instanceColorEnd.needsUpdate = true;
+  }
+  // the bounds of the segments themselves (the corner template's would cull them wrongly)
+  g.boundingSphere = new Box3().setFromArray(positions).getBoundingSphere(g.boundingSphere || new Sphere());
+  return g;
+}
 
 // ------------------------------------------------------------------------------------------------------------
 // The store: the scene as the kernel last described it (shared by every displayed copy of one view)
@@ -577,6 +658,7 @@ class ViewCopy {
     this.canvas = canvas;
     this.textCanvas = textCanvas;
 
+    this.maxFlatSegments = MAX_FLAT_SEGMENTS; // lines of more segments are drawn instanced (a test sets 0)
     this.renderer = new WebGLRenderer({ canvas, antialias: false, alpha: false, preserveDrawingBuffer: false,
                                         powerPreference: "high-performance" });
     this.renderer.outputColorSpace = LinearSRGBColorSpace;
@@ -661,7 +743,7 @@ class ViewCopy {
   make(o) {
     if (o.kind === "lines") {
       const m = new LineMaterial({ linewidth: 1, vertexColors: false, worldUnits: false });
-      return new LineSegments2(new LineSegmentsGeometry(), m);
+      return new LineSegments2(new BufferGeometry(), m); // its geometry: segmentsGeometry
     }
     if (o.kind === "points") return new Points(new BufferGeometry(), pointsMaterial());
     return new Mesh(new BufferGeometry(), surfaceMaterial(o));
@@ -677,16 +759,15 @@ class ViewCopy {
     t.geometryVersion = o.geometryVersion;
     if (o.kind === "lines") {
       const m = obj.material;
-      if (geometryChanged && o.positions) {
-        const g = new LineSegmentsGeometry();
-        g.setPositions(o.positions);
-        if (o.colors) {
-          const c = new Float32Array(o.colors.length);
-          for (let i = 0; i < c.length; i++) c[i] = o.colors[i] / 255;
-          g.setColors(c);
+      const width = o.lineWidth || 1;
+      const template = width * (window.devicePixelRatio || 1) <= 1 ? "thin" : "capped";
+      const f = obj.geometry.userData.flat;
+      if ((geometryChanged || (f && f.template !== template)) && o.positions) {
+        const g = segmentsGeometry(obj.geometry, o.positions, o.colors, template, this.maxFlatSegments);
+        if (g !== obj.geometry) {
+          obj.geometry.dispose();
+          obj.geometry = g;
         }
-        obj.geometry.dispose();
-        obj.geometry = g;
       }
       const c = o.colors ? [1, 1, 1] : o.color || [0, 0, 0]; // three.js multiplies the two; VTK uses the scalars'
       m.color.setRGB(c[0], c[1], c[2]);
@@ -697,7 +778,7 @@ class ViewCopy {
         m.transparent = transparent;
         m.needsUpdate = true; // a new shader variant: only when these switch
       }
-      m.linewidth = o.lineWidth || 1;
+      m.linewidth = width;
       m.opacity = o.opacity ?? 1;
       m.resolution.set(this.w, this.h);
       return;

@@ -533,6 +533,103 @@ def test_a_drag_drawn_ahead_shows_the_kernels_scene_at_every_value(page, lab):
     assert k["value"] == pytest.approx(readout) and state["digest"] == k["digest"], (k, readout, state["digest"])
 
 
+# In the page: each lines object of the first view drawn alone, with the page's flat segments and with three.js's
+# instanced LineSegmentsGeometry (maxFlatSegments = 0), read back; the pixels that differ, and how far each lies
+# from the nearest segment end on screen.
+_JS_LINES_FLAT_VS_INSTANCED = """(v) => {
+  const c = v.__ck.copy;
+  const gl = c.renderer.getContext();
+  const W = gl.drawingBufferWidth, H = gl.drawingBufferHeight;
+  const things = [...c.things.entries()];
+  const resync = (limit) => {
+    c.maxFlatSegments = limit;
+    for (const [, t] of things) { t.version = -1; t.geometryVersion = -1; }
+    c.drawnVersion = null;
+  };
+  const read = () => {
+    c.draw();
+    const px = new Uint8Array(W * H * 4);
+    gl.readPixels(0, 0, W, H, gl.RGBA, gl.UNSIGNED_BYTE, px);
+    return px;
+  };
+  const limit = c.maxFlatSegments;
+  const out = [];
+  for (const [id, t] of things) {
+    if (t.kind !== 'lines' || !t.object3d.visible) continue;
+    const shown = things.map(([, u]) => u.object3d.visible);
+    resync(limit); c.draw();
+    for (const [j, u] of things) u.object3d.visible = j === id;
+    const flatGeometry = t.object3d.geometry.userData.flat;
+    const flat = read();
+    resync(0); c.draw();
+    for (const [j, u] of things) u.object3d.visible = j === id;
+    const instanced = read();
+    const isInstanced = !!t.object3d.geometry.isInstancedBufferGeometry;
+    resync(limit); c.draw();
+    things.forEach(([, u], i) => { u.object3d.visible = shown[i]; });
+    // the segment ends on screen, in read-back pixels (origin bottom left)
+    const cam = c.applyCamera(c.w, c.h);
+    cam.updateMatrixWorld();
+    const o = c.store.objects.get(id);
+    const m = t.object3d.matrixWorld.elements, vi = cam.matrixWorldInverse.elements, pr = cam.projectionMatrix.elements;
+    const mul = (e, p) => [0, 1, 2, 3].map((r) => e[r] * p[0] + e[4 + r] * p[1] + e[8 + r] * p[2] + e[12 + r] * p[3]);
+    const ends = [];
+    for (let i = 0; i < o.positions.length; i += 3) {
+      const q = mul(pr, mul(vi, mul(m, [o.positions[i], o.positions[i + 1], o.positions[i + 2], 1])));
+      ends.push([((q[0] / q[3] + 1) / 2) * W, ((q[1] / q[3] + 1) / 2) * H]);
+    }
+    let differ = 0, drawn = 0, far = 0;
+    for (let y = 0; y < H; y++) for (let x = 0; x < W; x++) {
+      const k = 4 * (y * W + x);
+      const bg = flat[k] === flat[0] && flat[k + 1] === flat[1] && flat[k + 2] === flat[2];
+      if (!bg) drawn++;
+      if (flat[k] === instanced[k] && flat[k + 1] === instanced[k + 1] && flat[k + 2] === instanced[k + 2]) continue;
+      differ++;
+      let d = Infinity;
+      for (const [ex, ey] of ends) d = Math.min(d, Math.hypot(x + 0.5 - ex, y + 0.5 - ey));
+      if (d > 2) far++;
+    }
+    out.push({id, template: flatGeometry ? flatGeometry.template : null, isInstanced, width: o.lineWidth || 1,
+              segments: o.positions.length / 6, drawn, differ, far});
+  }
+  return out;
+}"""
+
+
+@pytest.mark.browser
+@_on_lab(["disabled"])
+@pytest.mark.parametrize(
+    "notebook", ["01_euler_angles_gimbal_lock.ipynb", "07_linear_blend_skinning.ipynb"], ids=["01", "07"]
+)
+def test_lines_drawn_without_instancing_look_as_three_js_instanced_lines(notebook, page, lab):
+    """The page draws line segments as one plain draw (SwiftShader pays per instance) with three.js's own
+    LineMaterial: a line wider than a device pixel gives the very pixels of three.js's instanced
+    LineSegmentsGeometry; a one-pixel line, drawn without the round caps that reach half a pixel past its ends,
+    differs only next to segment ends. 01 has both (the bone's edges, the axis lines 4 px wide); 07 the skin's
+    1500 translucent edges."""
+    lp = _lab.LabPage(page, lab, f"notebooks/{notebook}")
+    lp.open()
+    assert not lp.errors(lp.run_all())
+    lp.wait_widgets_rendered()
+    lp.wait_src_settled(0, quiet_s=1.0, timeout_s=60)
+    view = lp.views().nth(0)
+    view.scroll_into_view_if_needed()
+    lines = view.evaluate(_JS_LINES_FLAT_VS_INSTANCED)
+    assert lines, "the view has no lines to compare"
+    for r in lines:
+        assert r["template"] is not None and r["isInstanced"], r  # the two paths really were the two geometries
+        assert r["drawn"] > 20 * r["width"], r  # the line is on screen
+        if r["width"] > 1:
+            assert r["template"] == "capped" and r["differ"] == 0, r
+        else:
+            assert r["template"] == "thin" and r["far"] == 0, r
+            assert r["differ"] <= 9 * 2 * r["segments"], r  # at most a few pixels at each end
+    if notebook.startswith("01"):
+        assert {r["template"] for r in lines} == {"thin", "capped"}, lines
+    else:
+        assert max(r["segments"] for r in lines) >= 1000, lines
+
+
 @pytest.mark.browser
 @_on_lab(["perComm"])
 def test_a_view_turns_and_zooms_from_the_keyboard(page, lab):
