@@ -8,10 +8,11 @@ back and forth about the middle of its track (36 pointer moves a second, as a ha
 move passes a value) for a few seconds, and then the view itself (a camera drag). Measured in the page: the
 frames the view shows per second beside the values the slider passed per second, and for each frame the latency
 from the input it shows (the moment the slider's readout first showed that value, or the pointer move of a camera
-drag) to the frame; in the kernel: its CPU time per frame shown. Cases: notebooks 01, 03 and 07 (their first
-view) and one view of a 100k-triangle surface, each with coursekit's two renderers, ``webgl`` (the page draws;
-the default) and ``image`` (JPEG frames from the kernel: the design before), beside a plain pyvista +
-``ipywidgets.Image`` notebook, the baseline, measured in the same run.
+drag) to the frame; in the kernel: its CPU time per frame shown; and the share of frames drawn from a mesh's
+coarse copy (the page draws a mesh of more than 40k triangles coarse while the hand moves, whole once it rests).
+Cases: notebooks 01, 03 and 07 (their first view) and one view of a 100k-triangle surface, each with coursekit's
+two renderers, ``webgl`` (the page draws; the default) and ``image`` (JPEG frames from the kernel: the design
+before), beside a plain pyvista + ``ipywidgets.Image`` notebook, the baseline, measured in the same run.
 
 Goals (issue 13): with the webgl renderer every case shows >= 30 frames a second, the median latency is
 <= 50 ms, and the last frame of each drag shows the last value. The script prints medians and exits 1 if a goal
@@ -46,26 +47,6 @@ NOTEBOOKS = {
     "07": "07_linear_blend_skinning.ipynb",
 }
 
-_MESH_100K = """\
-import numpy as np
-import ipywidgets as widgets
-import coursekit.viz as viz
-from coursekit.viz.benchmark import wavy_sheet
-
-poses, faces = wavy_sheet(100_000, n_frames=1)
-X, Y = poses[0][:, 0], poses[0][:, 1]
-
-
-def sheet(phase):
-    return np.column_stack([X, Y, 0.15 * np.sin(4 * X + phase) * np.cos(3 * Y - phase)])
-
-
-surface = viz.Mesh(sheet(0.0), faces, color="#d8c3a5")
-view = viz.View(surface, size=(600, 400), camera=[(1.6, -2.2, 2.0), (0.0, 0.0, 0.0), (0.0, 0.0, 1.0)])
-print(surface)
-viz.bind(view, lambda phase: surface.update(points=sheet(phase)),
-         phase=widgets.FloatSlider(value=0.0, min=0.0, max=6.28, step=0.01, description="phase"))
-"""
 
 # The baseline: pyvista renders, the frame goes as JPEG into an ipywidgets.Image, the slider's callback hands the
 # render to the main thread (else a subshell thread would render: black frames). Its title carries the value
@@ -126,13 +107,6 @@ W.VBox([slider, view])
 """
 
 
-def _notebook(code: str) -> nbformat.NotebookNode:
-    nb = nbformat.v4.new_notebook()
-    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3 (ipykernel)", "language": "python"}
-    nb.cells = [nbformat.v4.new_code_cell(code)]
-    return nb
-
-
 # ----------------------------------------------------------------------------------------------------------
 # In the page
 # ----------------------------------------------------------------------------------------------------------
@@ -177,7 +151,7 @@ _JS_COLLECT = r"""
 (view) => {
   const b = window.__bench;
   const frames = view.__ck ? view.__ck.frames.slice(b.from).map((f) => ({t: f.t, tag: f.tag, input: f.input,
-                                                                       scene: f.scene}))
+                                                                       scene: f.scene, coarse: !!f.coarse}))
                            : b.frames;
   return {inputs: b.inputs, frames, now: performance.now(), busy: view.__ck ? view.__ck.busy() : null,
           longTasks: b.longTasks};
@@ -263,10 +237,13 @@ def _drag(
 
 
 def _stats(frames: list[dict], t_start: float, t_end: float, latencies: list[float]) -> dict:
-    n = len([f for f in frames if t_start <= f["t"] <= t_end])
+    during = [f for f in frames if t_start <= f["t"] <= t_end]
+    n = len(during)
     lat = sorted(latencies)
     return {
         "frames": n,
+        # drawn from a mesh's coarse copy (a mesh over 40k triangles while the hand moves; js/view.js LOD_*)
+        "coarse_share": round(sum(bool(f.get("coarse")) for f in during) / n, 2) if n else 0.0,
         "fps": round(n / ((t_end - t_start) / 1000.0), 1),
         "latency_median_ms": round(statistics.median(lat), 1) if lat else None,
         "latency_p95_ms": round(lat[min(len(lat) - 1, int(0.95 * len(lat)))], 1) if lat else None,
@@ -472,8 +449,8 @@ def main(argv: list[str]) -> int:
         tmp = Path(tmp)
         root = tmp / "course"
         _lab.copy_notebooks(ROOT / "notebooks", root / "notebooks")
-        nbformat.write(_notebook(_MESH_100K), root / "mesh_100k.ipynb")
-        nbformat.write(_notebook(_BASELINE), root / "baseline.ipynb")
+        nbformat.write(_lab.code_notebook(_lab.LARGE_MESH), root / "mesh_100k.ipynb")
+        nbformat.write(_lab.code_notebook(_BASELINE), root / "baseline.ipynb")
         paths = {k: f"notebooks/{v}" for k, v in NOTEBOOKS.items()} | {"100k": "mesh_100k.ipynb"}
         with sync_playwright() as p:
             chromium = _lab.launch_chromium(p)
@@ -510,7 +487,7 @@ def report(results: dict, json_path: Path | None) -> int:
     print("Frames a student sees (real JupyterLab, headless Chromium, 36 pointer moves/s; medians, busy machine)")
     head = (
         f"{'case':<16} {'drag':<7} {'fps (of values/s)':<12} {'latency ms (median / p95)':>27} "
-        f"{'kernel CPU ms/frame':>20} {'last value shown':>17}"
+        f"{'kernel CPU ms/frame':>20} {'last value shown':>17} {'coarse':>7}"
     )
     print(head)
     print("-" * len(head))
@@ -537,7 +514,7 @@ def report(results: dict, json_path: Path | None) -> int:
             values = f" of {m['values_per_s']:.0f}" if drag == "slider" and m.get("values_per_s") is not None else ""
             print(
                 f"{key:<16} {drag:<7} {m['fps']:>6.1f}{values:<6} {lat:>21} {m['kernel_cpu_ms_per_frame']:>20.1f} "
-                f"{final:>17}"
+                f"{final:>17} {100 * m.get('coarse_share', 0):>6.0f}%"
             )
             if key.endswith("/webgl"):
                 goal = m["fps"] >= GOAL_FPS and (m["latency_median_ms"] or 1e9) <= GOAL_LATENCY_MS

@@ -119,6 +119,80 @@ function segmentsGeometry(old, positions, colors, template, maxFlat = MAX_FLAT_S
 }
 
 // ------------------------------------------------------------------------------------------------------------
+// Level of detail while the hand moves, as ParaView and VTK's vtkLODActor do: a mesh of more than
+// LOD_MIN_TRIANGLES is drawn, while a drag or the wheel or keys move the view or a bound slider and for
+// LOD_HOLD_MS after the last input, as a coarser copy made by vertex clustering; the frame drawn once the hand
+// rests is the whole mesh. In a software WebGL (SwiftShader) a frame costs about 0.6 us a triangle: 100k
+// triangles draw in 65-80 ms, a third of what 30 frames a second leave.
+// ------------------------------------------------------------------------------------------------------------
+const LOD_MIN_TRIANGLES = 40000;
+const LOD_TRIANGLES = 10000;
+const LOD_HOLD_MS = 200;
+
+// Vertex clustering: the cells of a uniform grid whose size makes a surface of this area give about `target`
+// triangles (a cell ~ h^2 of surface, one vertex each, two triangles a vertex), the vertices of a cell become
+// one, and triangles with two corners in one cell go. Made once per topology; the coarse vertices follow the
+// mesh as it moves (clusterPositions). Null when it would not save at least half the triangles.
+function clusterMesh(positions, index, target) {
+  const nv = positions.length / 3;
+  const lo = [Infinity, Infinity, Infinity];
+  const hi = [-Infinity, -Infinity, -Infinity];
+  for (let i = 0; i < positions.length; i += 3) {
+    for (let k = 0; k < 3; k++) {
+      const x = positions[i + k];
+      if (x < lo[k]) lo[k] = x;
+      if (x > hi[k]) hi[k] = x;
+    }
+  }
+  let area = 0;
+  for (let f = 0; f < index.length; f += 3) {
+    const a = 3 * index[f], b = 3 * index[f + 1], c = 3 * index[f + 2];
+    const ux = positions[b] - positions[a], uy = positions[b + 1] - positions[a + 1], uz = positions[b + 2] - positions[a + 2];
+    const vx = positions[c] - positions[a], vy = positions[c + 1] - positions[a + 1], vz = positions[c + 2] - positions[a + 2];
+    area += 0.5 * Math.hypot(uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx);
+  }
+  const h = Math.sqrt((2 * area) / target);
+  if (!(h > 0) || !Number.isFinite(h)) return null;
+  const dims = [0, 1, 2].map((k) => Math.floor((hi[k] - lo[k]) / h) + 1);
+  if (dims[0] * dims[1] * dims[2] > 2 ** 52) return null;
+  const cells = new Map();
+  const cluster = new Uint32Array(nv);
+  for (let i = 0; i < nv; i++) {
+    const ix = Math.floor((positions[3 * i] - lo[0]) / h);
+    const iy = Math.floor((positions[3 * i + 1] - lo[1]) / h);
+    const iz = Math.floor((positions[3 * i + 2] - lo[2]) / h);
+    const key = ix + dims[0] * (iy + dims[1] * iz);
+    let c = cells.get(key);
+    if (c === undefined) { c = cells.size; cells.set(key, c); }
+    cluster[i] = c;
+  }
+  const faces = [];
+  for (let f = 0; f < index.length; f += 3) {
+    const a = cluster[index[f]], b = cluster[index[f + 1]], c = cluster[index[f + 2]];
+    if (a !== b && b !== c && a !== c) faces.push(a, b, c);
+  }
+  if (faces.length > index.length / 2) return null;
+  const counts = new Float32Array(cells.size);
+  for (let i = 0; i < nv; i++) counts[cluster[i]] += 1;
+  return { cluster, counts, n: cells.size, index: Uint32Array.from(faces) };
+}
+
+// each coarse vertex the mean of its cell's vertices (stride 3: positions, or colours as 0..1)
+function clusterMeans(lod, values, out) {
+  out.fill(0);
+  const cl = lod.cluster;
+  for (let i = 0; i < cl.length; i++) {
+    const o = 3 * cl[i];
+    out[o] += values[3 * i]; out[o + 1] += values[3 * i + 1]; out[o + 2] += values[3 * i + 2];
+  }
+  for (let c = 0; c < lod.n; c++) {
+    const k = 1 / lod.counts[c];
+    out[3 * c] *= k; out[3 * c + 1] *= k; out[3 * c + 2] *= k;
+  }
+  return out;
+}
+
+// ------------------------------------------------------------------------------------------------------------
 // The store: the scene as the kernel last described it (shared by every displayed copy of one view)
 // ------------------------------------------------------------------------------------------------------------
 
@@ -680,6 +754,9 @@ class ViewCopy {
       count: () => this.frames.length,
       busy: () => ({ ...this.store.busy }),
       // frames ahead: tables held, entries drawn, and whether the scene now shown came from a table
+      // meshes drawn coarse while the hand moves: their triangles whole and coarse (null: never coarse)
+      coarse: () => [...this.things].filter(([, t]) => t.coarse && t.coarse.mesh).map(([id, t]) => (
+        { id, triangles: t.object3d.geometry.index.count / 3, coarse: t.coarse.lod.index.length / 3 })),
       ahead: () => ({ tables: this.store.tables.size, drawn: this.store.aheadDrawn || 0,
                       fromTable: !!this.store.fromTable }),
       // draw these slider values (model id -> value; the others as shown) from a table, as a drag would
@@ -709,6 +786,7 @@ class ViewCopy {
         this.scene.remove(t.object3d);
         t.object3d.geometry.dispose();
         t.object3d.material.dispose();
+        this.dropCoarse(t);
         this.things.delete(id);
       }
     }
@@ -716,6 +794,7 @@ class ViewCopy {
       let t = this.things.get(id);
       if (t && t.kind !== o.kind) {
         this.scene.remove(t.object3d);
+        this.dropCoarse(t);
         this.things.delete(id);
         t = null;
       }
@@ -734,6 +813,7 @@ class ViewCopy {
       if (!this.firstCamera) this.firstCamera = store.camera;
       this.cameraVersion = store.cameraVersion;
     }
+    this.prepareCoarse();
     const bg = store.background || [1, 1, 1];
     this.renderer.setClearColor(new Color(bg[0], bg[1], bg[2]), 1);
     this.syncOverlays();
@@ -1025,6 +1105,96 @@ class ViewCopy {
     this.store.busy.draws++;
   }
 
+  // -- level of detail while the hand moves (LOD_* above) -----------------------------------------------------
+  // The meshes drawn coarse in this frame (each swapped for its clustered copy; drawInner swaps them back), and a
+  // whole frame scheduled for when the inputs have rested.
+  swapInCoarse() {
+    const since = performance.now() - (this.store.lastInput ?? -Infinity);
+    if (this.fullFrame || !(since < LOD_HOLD_MS)) return [];
+    const out = [];
+    for (const t of this.things.values()) {
+      if (t.kind !== "mesh" || !t.object3d.visible) continue;
+      const mesh = this.coarseMesh(t);
+      if (!mesh) continue;
+      mesh.matrix.copy(t.object3d.matrix);
+      mesh.matrixWorldNeedsUpdate = true;
+      mesh.visible = true;
+      t.object3d.visible = false;
+      out.push(t);
+    }
+    if (out.length) {
+      clearTimeout(this.wholeTimer);
+      this.wholeTimer = setTimeout(() => this.invalidate(), LOD_HOLD_MS - since + 1);
+    }
+    return out;
+  }
+
+  // t's coarse copy, brought up to date with t's geometry; null for a mesh too small (or that clusters badly)
+  coarseMesh(t) {
+    const g = t.object3d.geometry;
+    const index = g.index && g.index.array;
+    const pos = g.getAttribute("position");
+    if (!index || !pos || index.length / 3 <= LOD_MIN_TRIANGLES) return null;
+    let c = t.coarse;
+    if (!c || c.topology !== index) {
+      this.dropCoarse(t);
+      const lod = clusterMesh(pos.array, index, LOD_TRIANGLES);
+      c = t.coarse = { topology: index, lod, version: -1, mesh: null };
+      if (lod) {
+        const cg = new BufferGeometry();
+        cg.setIndex(new BufferAttribute(lod.index, 1));
+        cg.setAttribute("position", new BufferAttribute(new Float32Array(3 * lod.n), 3));
+        c.mesh = new Mesh(cg, t.object3d.material); // the same material: the same shading
+        c.mesh.matrixAutoUpdate = false;
+        c.mesh.visible = false;
+        this.scene.add(c.mesh);
+      }
+    }
+    if (!c.mesh) return null;
+    if (c.version !== t.geometryVersion) {
+      const cg = c.mesh.geometry;
+      clusterMeans(c.lod, pos.array, cg.getAttribute("position").array);
+      cg.getAttribute("position").needsUpdate = true;
+      const col = g.getAttribute("color");
+      if (col) {
+        const means = clusterMeans(c.lod, col.array, new Float32Array(3 * c.lod.n));
+        for (let i = 0; i < means.length; i++) means[i] /= 255;
+        cg.setAttribute("color", new BufferAttribute(means, 3));
+      } else if (cg.getAttribute("color")) {
+        cg.deleteAttribute("color");
+      }
+      if (g.getAttribute("normal")) cg.computeVertexNormals();
+      else if (cg.getAttribute("normal")) cg.deleteAttribute("normal");
+      cg.computeBoundingSphere();
+      c.version = t.geometryVersion;
+    }
+    return c.mesh;
+  }
+
+  // the coarse copies of new large meshes made while the page is idle, not in a drag's first frame (35 ms at 100k)
+  prepareCoarse() {
+    if (this.coarseIdle) return;
+    const wanted = () => [...this.things.values()].filter((t) => {
+      const g = t.object3d.geometry;
+      return t.kind === "mesh" && g.index && g.index.count / 3 > LOD_MIN_TRIANGLES
+        && !(t.coarse && t.coarse.topology === g.index.array);
+    });
+    if (!wanted().length) return;
+    const idle = globalThis.requestIdleCallback || ((f) => setTimeout(f, 200));
+    this.coarseIdle = idle(() => {
+      this.coarseIdle = null;
+      if (!this.disposed) for (const t of wanted()) this.coarseMesh(t);
+    });
+  }
+
+  dropCoarse(t) {
+    if (t.coarse && t.coarse.mesh) {
+      this.scene.remove(t.coarse.mesh);
+      t.coarse.mesh.geometry.dispose();
+    }
+    t.coarse = null;
+  }
+
   drawInner(counted) {
     const store = this.store;
     if (this.drawnVersion !== store.version) this.sync();
@@ -1047,14 +1217,18 @@ class ViewCopy {
       }
       if (t.kind === "lines") t.object3d.material.resolution.set(this.w, this.h);
     }
+    const coarse = this.swapInCoarse();
     this.renderer.render(this.scene, cam);
+    for (const t of coarse) { t.object3d.visible = true; t.coarse.mesh.visible = false; }
+    this.drawnCoarse = coarse.length > 0;
     const now = performance.now();
     const newScene = this.drawnVersion !== store.version;
     this.drawnVersion = store.version;
     this.drawnSeq = store.seq;
     this.drawnTag = store.tag;
     if (counted) {
-      this.frames.push({ t: now, seq: store.seq, tag: store.tag, input: this.pendingInput, scene: newScene });
+      this.frames.push({ t: now, seq: store.seq, tag: store.tag, input: this.pendingInput, scene: newScene,
+                         coarse: this.drawnCoarse });
       if (this.frames.length > 20000) this.frames.splice(0, 10000);
       this.pendingInput = null;
       this.root.dataset.frames = String(this.frames.length);
@@ -1068,7 +1242,8 @@ class ViewCopy {
 
   // what this copy shows, as a PNG data URL: the scene and the texts over it
   snapshot(type = "image/png", quality = 0.85) {
-    this.draw();
+    this.fullFrame = true; // a picture is of the whole scene, also in the middle of a drag
+    try { this.draw(); } finally { this.fullFrame = false; }
     const out = document.createElement("canvas");
     out.width = this.canvas.width;
     out.height = this.canvas.height;
@@ -1126,6 +1301,7 @@ class ViewCopy {
     root.addEventListener("pointermove", (e) => {
       if (!this.drag) return;
       const [x, y] = this.eventXY(e);
+      this.store.lastInput = performance.now();
       if (this.drag.mode === "custom") { this.sendPointer("drag", x, y); return; }
       if (this.pendingInput === null) this.pendingInput = performance.now();
       this.orbitFrom(this.drag.start, this.drag.C, arcballMatrix(this.drag.p0, projectToSphere(x, y)));
@@ -1143,10 +1319,14 @@ class ViewCopy {
     root.addEventListener("wheel", (e) => {
       e.preventDefault();
       const scale = { 1: 33, 2: 400 }[e.deltaMode] || 1;
+      this.store.lastInput = performance.now();
       if (this.pendingInput === null) this.pendingInput = performance.now();
       this.zoom(Math.min(2, Math.max(0.5, 1.1 ** ((-e.deltaY * scale) / 100))));
     }, { passive: false });
     root.addEventListener("keydown", (e) => {
+      if (["ArrowLeft", "ArrowRight", "ArrowUp", "ArrowDown", "+", "=", "-", "_"].includes(e.key)) {
+        this.store.lastInput = performance.now();
+      }
       const step = e.shiftKey ? 15 : 5;
       const C = this.basis();
       const turn = { ArrowLeft: [0, 1, 0, -step], ArrowRight: [0, 1, 0, step], ArrowUp: [1, 0, 0, -step],
@@ -1191,9 +1371,11 @@ class ViewCopy {
     this.disposed = true;
     this.store.views.delete(this);
     clearTimeout(this.cameraTimer);
+    clearTimeout(this.wholeTimer);
     for (const t of this.things.values()) {
       t.object3d.geometry.dispose();
       t.object3d.material.dispose();
+      this.dropCoarse(t);
     }
     this.renderer.dispose();
     this.root.remove();
@@ -1295,6 +1477,7 @@ function watchInputs(store) {
   };
   const changed = (id) => (m, value) => {
     if (m._state_lock && "value" in m._state_lock) return; // the kernel set it: it has drawn it already
+    store.lastInput = performance.now(); // the hand moves a slider: coarse meshes until it rests
     clearTimeout(settle);
     settle = setTimeout(() => { pending = current(); flush(); }, INPUT_SETTLE_MS);
     if (store.tables.size && drawAhead(store, current())) return; // drawn here: the kernel follows through ipywidgets

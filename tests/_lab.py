@@ -32,6 +32,7 @@ import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import nbformat
 import numpy as np
 from _process import NOT_YET, ServerProcess, http_json
 
@@ -380,6 +381,40 @@ class LabServer(ServerProcess):
             except Exception:
                 continue
         return round(total / 2**20, 1)
+
+
+# A view of a 100k-triangle surface whose phase a slider moves (the benchmark's large case, and the browser test of
+# drawing large meshes coarse while the hand moves).
+LARGE_MESH = """\
+import nbformat
+import numpy as np
+import ipywidgets as widgets
+import coursekit.viz as viz
+from coursekit.viz.benchmark import wavy_sheet
+
+poses, faces = wavy_sheet(100_000, n_frames=1)
+X, Y = poses[0][:, 0], poses[0][:, 1]
+
+
+def sheet(phase):
+    return np.column_stack([X, Y, 0.15 * np.sin(4 * X + phase) * np.cos(3 * Y - phase)])
+
+
+surface = viz.Mesh(sheet(0.0), faces, color="#d8c3a5")
+view = viz.View(surface, size=(600, 400), camera=[(1.6, -2.2, 2.0), (0.0, 0.0, 0.0), (0.0, 0.0, 1.0)])
+print(surface)
+controls = viz.bind(view, lambda phase: surface.update(points=sheet(phase)),
+         phase=widgets.FloatSlider(value=0.0, min=0.0, max=6.28, step=0.01, description="phase"))
+controls
+"""
+
+
+def code_notebook(*sources: str) -> nbformat.NotebookNode:
+    """A notebook of these code cells, for the python3 kernel."""
+    nb = nbformat.v4.new_notebook()
+    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3 (ipykernel)", "language": "python"}
+    nb.cells = [nbformat.v4.new_code_cell(src) for src in sources]
+    return nb
 
 
 def copy_notebooks(src: Path, dst: Path, pattern: str = "[0-9][0-9]_*.ipynb") -> list[str]:

@@ -63,6 +63,7 @@ COURSE_NOTEBOOKS = sorted(p.name for p in NOTEBOOKS.glob(NOTEBOOK_GLOB))
 # ----------------------------------------------------------------------------------------------------------
 DEMO_GOOD = "_harness_demo.ipynb"
 DEMO_BROKEN = "_harness_demo_callback_thread.ipynb"
+LARGE_MESH = "_large_mesh.ipynb"  # _lab.LARGE_MESH: a 100k-triangle surface and a slider
 
 _DEMO_SETUP = """\
 import os, sys
@@ -166,6 +167,7 @@ def _serve(tmp_path_factory, base_url, comms):
     _lab.copy_notebooks(EXERCISES, root / "exercises")
     for name, broken in ((DEMO_GOOD, False), (DEMO_BROKEN, True)):
         nbformat.write(demo_notebook(broken), root / name)
+    nbformat.write(_lab.code_notebook(_lab.LARGE_MESH), root / LARGE_MESH)
     server = _lab.LabServer(
         root, tmp_path_factory.mktemp(f"lab-{tag}-home"), comms=comms, base_url=base_url, extra_args=lab_arguments(root)
     )
@@ -533,6 +535,18 @@ def test_a_drag_drawn_ahead_shows_the_kernels_scene_at_every_value(page, lab):
     assert k["value"] == pytest.approx(readout) and state["digest"] == k["digest"], (k, readout, state["digest"])
 
 
+def _first_view_settled(page, lab, path):
+    """Open ``path`` in Lab, run it (no errors), and wait until its first view has drawn and rests."""
+    lp = _lab.LabPage(page, lab, path)
+    lp.open()
+    assert not lp.errors(lp.run_all())
+    lp.wait_widgets_rendered()
+    lp.wait_src_settled(0, quiet_s=1.0, timeout_s=60)
+    view = lp.views().nth(0)
+    view.scroll_into_view_if_needed()
+    return lp, view
+
+
 # In the page: each lines object of the first view drawn alone, with the page's flat segments and with three.js's
 # instanced LineSegmentsGeometry (maxFlatSegments = 0), read back; the pixels that differ, and how far each lies
 # from the nearest segment end on screen.
@@ -607,13 +621,7 @@ def test_lines_drawn_without_instancing_look_as_three_js_instanced_lines(noteboo
     LineSegmentsGeometry; a one-pixel line, drawn without the round caps that reach half a pixel past its ends,
     differs only next to segment ends. 01 has both (the bone's edges, the axis lines 4 px wide); 07 the skin's
     1500 translucent edges."""
-    lp = _lab.LabPage(page, lab, f"notebooks/{notebook}")
-    lp.open()
-    assert not lp.errors(lp.run_all())
-    lp.wait_widgets_rendered()
-    lp.wait_src_settled(0, quiet_s=1.0, timeout_s=60)
-    view = lp.views().nth(0)
-    view.scroll_into_view_if_needed()
+    _, view = _first_view_settled(page, lab, f"notebooks/{notebook}")
     lines = view.evaluate(_JS_LINES_FLAT_VS_INSTANCED)
     assert lines, "the view has no lines to compare"
     for r in lines:
@@ -628,6 +636,82 @@ def test_lines_drawn_without_instancing_look_as_three_js_instanced_lines(noteboo
         assert {r["template"] for r in lines} == {"thin", "capped"}, lines
     else:
         assert max(r["segments"] for r in lines) >= 1000, lines
+
+
+# In the page: the view drawn coarse (as while the hand moves) and whole, each read back; how many pixels differ
+# between the two in what they show (background or surface) and their mean colour difference where both show it.
+_JS_COARSE_VS_WHOLE = """(v) => {
+  const c = v.__ck.copy;
+  const gl = c.renderer.getContext();
+  const W = gl.drawingBufferWidth, H = gl.drawingBufferHeight;
+  const read = (coarse) => {
+    c.store.lastInput = coarse ? performance.now() : -Infinity;
+    c.draw();
+    const px = new Uint8Array(W * H * 4);
+    gl.readPixels(0, 0, W, H, gl.RGBA, gl.UNSIGNED_BYTE, px);
+    return [px, c.drawnCoarse];
+  };
+  const [coarse, wasCoarse] = read(true);
+  const [whole, wasWhole] = read(false);
+  c.invalidate();
+  let shown = 0, disagree = 0, both = 0, diff = 0;
+  for (let k = 0; k < W * H * 4; k += 4) {
+    const a = coarse[k] !== coarse[0] || coarse[k + 1] !== coarse[1] || coarse[k + 2] !== coarse[2];
+    const b = whole[k] !== whole[0] || whole[k + 1] !== whole[1] || whole[k + 2] !== whole[2];
+    if (b) shown++;
+    if (a !== b) disagree++;
+    else if (a) { both++; diff += (Math.abs(coarse[k] - whole[k]) + Math.abs(coarse[k + 1] - whole[k + 1])
+                                  + Math.abs(coarse[k + 2] - whole[k + 2])) / 3; }
+  }
+  return {wasCoarse, wasWhole, shown, disagree, meanDiff: diff / Math.max(both, 1)};
+}"""
+
+
+@pytest.mark.browser
+@_on_lab(["disabled"])
+def test_a_large_mesh_is_drawn_coarse_while_the_hand_moves_and_whole_when_it_rests(page, lab):
+    """A 100k-triangle surface: frames of a camera drag and of a slider drag are drawn from a clustered copy of
+    about 10k triangles; the frame after the hand rests is the whole mesh, showing the last value. The coarse
+    copy follows the mesh (after the slider moved the wave, coarse and whole frames agree) and looks like it:
+    under 3% of the pixels change between surface and background, and the colours differ by under 2 of 255."""
+    lp, view = _first_view_settled(page, lab, LARGE_MESH)
+    before = view.evaluate("(v) => v.__ck.copy.frames.map((f) => f.coarse)")
+    assert before and not any(before), before  # nothing is drawn coarse before the hand moves
+    m = page.mouse
+
+    def drag(box, dx, steps=30):
+        x0, y0 = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+        n0 = view.evaluate("(v) => v.__ck.count()")
+        m.move(x0, y0)
+        m.down()
+        for k in range(steps):
+            m.move(x0 + dx * np.sin(k / steps * 2 * np.pi), y0 + (0 if dx < 100 else 10 * np.cos(k / steps)))
+            page.wait_for_timeout(30)
+        m.move(x0 + dx / 3, y0)
+        m.up()
+        lp.wait_src_settled(0, quiet_s=1.0, timeout_s=60)
+        return view.evaluate("(v, n0) => v.__ck.copy.frames.slice(n0).map((f) => f.coarse)", n0)
+
+    # a camera drag
+    camera = drag(view.bounding_box(), 120)
+    assert len(camera) >= 5 and sum(camera[:-1]) >= 0.8 * (len(camera) - 1), camera
+    assert camera[-1] is False, "the frame after the drag is not the whole mesh"
+    (stats,) = view.evaluate("(v) => v.__ck.coarse()")
+    assert stats["triangles"] == 100352 and 5_000 <= stats["coarse"] <= 20_000, stats
+    # a slider drag (its frames come from the kernel)
+    handle = lp.slider_handles_near(0).first
+    handle.scroll_into_view_if_needed()
+    slider = drag(handle.bounding_box(), 40)
+    assert sum(slider[:-1]) >= 1 and slider[-1] is False, slider
+    readout = float(lp.slider_readout(handle))
+    kernel = lp.kernel_execute("print(controls.sliders['phase'].value)").split()[-1]
+    assert float(kernel) == pytest.approx(readout) and readout != 0.0, (kernel, readout)
+    assert lp.view_state(0)["tag"]["values"]["phase"] == pytest.approx(readout)
+    # the coarse copy follows the moved wave, and looks like the whole
+    view.scroll_into_view_if_needed()
+    r = view.evaluate(_JS_COARSE_VS_WHOLE)
+    assert r["wasCoarse"] and not r["wasWhole"], r
+    assert r["shown"] > 20_000 and r["disagree"] <= 0.03 * r["shown"] and r["meanDiff"] <= 2.0, r
 
 
 @pytest.mark.browser
