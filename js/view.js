@@ -123,7 +123,7 @@ function segmentsGeometry(old, positions, colors, template, maxFlat = MAX_FLAT_S
 // LOD_MIN_TRIANGLES is drawn, while a drag or the wheel or keys move the view or a bound slider and for
 // LOD_HOLD_MS after the last input, as a coarser copy made by vertex clustering; the frame drawn once the hand
 // rests is the whole mesh. In a software WebGL (SwiftShader) a frame costs about 0.6 us a triangle: 100k
-// triangles draw in 65-80 ms, a third of what 30 frames a second leave.
+// triangles draw in 65-80 ms, twice what 30 frames a second leave.
 // ------------------------------------------------------------------------------------------------------------
 const LOD_MIN_TRIANGLES = 40000;
 const LOD_TRIANGLES = 10000;
@@ -132,7 +132,7 @@ const LOD_HOLD_MS = 200;
 // Vertex clustering: the cells of a uniform grid whose size makes a surface of this area give about `target`
 // triangles (a cell ~ h^2 of surface, one vertex each, two triangles a vertex), the vertices of a cell become
 // one, and triangles with two corners in one cell go. Made once per topology; the coarse vertices follow the
-// mesh as it moves (clusterPositions). Null when it would not save at least half the triangles.
+// mesh as it moves (clusterMeans). Null when it would not save at least half the triangles.
 function clusterMesh(positions, index, target) {
   const nv = positions.length / 3;
   const lo = [Infinity, Infinity, Infinity];
@@ -754,7 +754,7 @@ class ViewCopy {
       count: () => this.frames.length,
       busy: () => ({ ...this.store.busy }),
       // frames ahead: tables held, entries drawn, and whether the scene now shown came from a table
-      // meshes drawn coarse while the hand moves: their triangles whole and coarse (null: never coarse)
+      // the meshes that have a coarse copy for while the hand moves: their triangles, whole and coarse
       coarse: () => [...this.things].filter(([, t]) => t.coarse && t.coarse.mesh).map(([id, t]) => (
         { id, triangles: t.object3d.geometry.index.count / 3, coarse: t.coarse.lod.index.length / 3 })),
       ahead: () => ({ tables: this.store.tables.size, drawn: this.store.aheadDrawn || 0,
