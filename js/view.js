@@ -131,8 +131,10 @@ const LOD_HOLD_MS = 200;
 
 // Vertex clustering: the cells of a uniform grid whose size makes a surface of this area give about `target`
 // triangles (a cell ~ h^2 of surface, one vertex each, two triangles a vertex), the vertices of a cell become
-// one, and triangles with two corners in one cell go. Made once per topology; the coarse vertices follow the
-// mesh as it moves (clusterMeans). Null when it would not save at least half the triangles.
+// one, and triangles with two corners in one cell go. The vertices on an open surface's border (an edge of one
+// triangle) are clustered apart from the others in their cell, so the border stays where it is instead of
+// fraying inwards. Made once per topology; the coarse vertices follow the mesh as it moves (clusterMeans). Null
+// when it would not save at least half the triangles.
 function clusterMesh(positions, index, target) {
   const nv = positions.length / 3;
   const lo = [Infinity, Infinity, Infinity];
@@ -154,14 +156,29 @@ function clusterMesh(positions, index, target) {
   const h = Math.sqrt((2 * area) / target);
   if (!(h > 0) || !Number.isFinite(h)) return null;
   const dims = [0, 1, 2].map((k) => Math.floor((hi[k] - lo[k]) / h) + 1);
-  if (dims[0] * dims[1] * dims[2] > 2 ** 52) return null;
+  if (dims[0] * dims[1] * dims[2] * 2 > 2 ** 52 || nv * nv > 2 ** 52) return null;
+  const edges = new Map(); // edge (lower vertex * nv + higher) -> the triangles that have it
+  for (let f = 0; f < index.length; f += 3) {
+    for (let e = 0; e < 3; e++) {
+      const a = index[f + e], b = index[f + ((e + 1) % 3)];
+      const key = a < b ? a * nv + b : b * nv + a;
+      edges.set(key, (edges.get(key) || 0) + 1);
+    }
+  }
+  const border = new Uint8Array(nv);
+  for (const [key, count] of edges) {
+    if (count !== 1) continue;
+    const a = Math.floor(key / nv);
+    border[a] = 1;
+    border[key - a * nv] = 1;
+  }
   const cells = new Map();
   const cluster = new Uint32Array(nv);
   for (let i = 0; i < nv; i++) {
     const ix = Math.floor((positions[3 * i] - lo[0]) / h);
     const iy = Math.floor((positions[3 * i + 1] - lo[1]) / h);
     const iz = Math.floor((positions[3 * i + 2] - lo[2]) / h);
-    const key = ix + dims[0] * (iy + dims[1] * iz);
+    const key = 2 * (ix + dims[0] * (iy + dims[1] * iz)) + border[i];
     let c = cells.get(key);
     if (c === undefined) { c = cells.size; cells.set(key, c); }
     cluster[i] = c;

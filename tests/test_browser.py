@@ -673,7 +673,8 @@ def test_a_large_mesh_is_drawn_coarse_while_the_hand_moves_and_whole_when_it_res
     """A 100k-triangle surface: frames of a camera drag and of a slider drag are drawn from a clustered copy of
     about 10k triangles; the frame after the hand rests is the whole mesh, showing the last value. The coarse
     copy follows the mesh (after the slider moved the wave, coarse and whole frames agree) and looks like it:
-    under 3% of the pixels change between surface and background, and the colours differ by under 2 of 255."""
+    under 0.5% of the pixels change between surface and background (the border is kept: frayed inwards, 1.5%
+    did), and the colours differ by under 2 of 255."""
     lp, view = _first_view_settled(page, lab, LARGE_MESH)
     before = view.evaluate("(v) => v.__ck.copy.frames.map((f) => f.coarse)")
     assert before and not any(before), before  # nothing is drawn coarse before the hand moves
@@ -711,7 +712,7 @@ def test_a_large_mesh_is_drawn_coarse_while_the_hand_moves_and_whole_when_it_res
     view.scroll_into_view_if_needed()
     r = view.evaluate(_JS_COARSE_VS_WHOLE)
     assert r["wasCoarse"] and not r["wasWhole"], r
-    assert r["shown"] > 20_000 and r["disagree"] <= 0.03 * r["shown"] and r["meanDiff"] <= 2.0, r
+    assert r["shown"] > 20_000 and r["disagree"] <= 0.005 * r["shown"] and r["meanDiff"] <= 2.0, r
 
 
 @pytest.mark.browser
