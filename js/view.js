@@ -904,7 +904,7 @@ class ViewCopy {
       } else if (g.getAttribute("color")) {
         g.deleteAttribute("color");
       }
-      if (o.kind === "mesh" && o.smooth) g.computeVertexNormals();
+      if (o.kind === "mesh" && o.smooth) t.normalsStale = true; // made when drawn (drawInner), not while coarse
       g.computeBoundingSphere();
     }
     const m = obj.material;
@@ -914,7 +914,7 @@ class ViewCopy {
       m.needsUpdate = true;
     }
     if (o.kind === "mesh") {
-      if (o.smooth && g.getAttribute("position") && !g.getAttribute("normal")) g.computeVertexNormals();
+      if (o.smooth && g.getAttribute("position") && !g.getAttribute("normal")) t.normalsStale = true;
       const side = o.closed ? FrontSide : DoubleSide;
       if (m.side !== side) { m.side = side; m.needsUpdate = true; }
       m.polygonOffset = !!o.polygonOffset;
@@ -1168,7 +1168,8 @@ class ViewCopy {
       }
     }
     if (!c.mesh) return null;
-    if (c.version !== t.geometryVersion) {
+    const smooth = !!t.object3d.material.defines.SMOOTH;
+    if (c.version !== t.geometryVersion || smooth !== !!c.mesh.geometry.getAttribute("normal")) {
       const cg = c.mesh.geometry;
       clusterMeans(c.lod, pos.array, cg.getAttribute("position").array);
       cg.getAttribute("position").needsUpdate = true;
@@ -1180,7 +1181,7 @@ class ViewCopy {
       } else if (cg.getAttribute("color")) {
         cg.deleteAttribute("color");
       }
-      if (g.getAttribute("normal")) cg.computeVertexNormals();
+      if (smooth) cg.computeVertexNormals();
       else if (cg.getAttribute("normal")) cg.deleteAttribute("normal");
       cg.computeBoundingSphere();
       c.version = t.geometryVersion;
@@ -1235,6 +1236,9 @@ class ViewCopy {
       if (t.kind === "lines") t.object3d.material.resolution.set(this.w, this.h);
     }
     const coarse = this.swapInCoarse();
+    for (const t of this.things.values()) {
+      if (t.normalsStale && t.object3d.visible) { t.object3d.geometry.computeVertexNormals(); t.normalsStale = false; }
+    }
     this.renderer.render(this.scene, cam);
     for (const t of coarse) { t.object3d.visible = true; t.coarse.mesh.visible = false; }
     this.drawnCoarse = coarse.length > 0;

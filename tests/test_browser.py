@@ -63,7 +63,15 @@ COURSE_NOTEBOOKS = sorted(p.name for p in NOTEBOOKS.glob(NOTEBOOK_GLOB))
 # ----------------------------------------------------------------------------------------------------------
 DEMO_GOOD = "_harness_demo.ipynb"
 DEMO_BROKEN = "_harness_demo_callback_thread.ipynb"
-LARGE_MESH = "_large_mesh.ipynb"  # _lab.LARGE_MESH: a 100k-triangle surface and a slider
+# _lab.LARGE_MESH, a 100k-triangle surface and a slider, flat and smooth-shaded
+LARGE_MESHES = {
+    "flat": ("_large_mesh.ipynb", _lab.LARGE_MESH),
+    "smooth": (
+        "_large_mesh_smooth.ipynb",
+        _lab.LARGE_MESH.replace('color="#d8c3a5")', 'color="#d8c3a5", smooth=True)'),
+    ),
+}
+assert LARGE_MESHES["smooth"][1] != _lab.LARGE_MESH, "the smooth variant must differ"
 
 _DEMO_SETUP = """\
 import os, sys
@@ -167,7 +175,8 @@ def _serve(tmp_path_factory, base_url, comms):
     _lab.copy_notebooks(EXERCISES, root / "exercises")
     for name, broken in ((DEMO_GOOD, False), (DEMO_BROKEN, True)):
         nbformat.write(demo_notebook(broken), root / name)
-    nbformat.write(_lab.code_notebook(_lab.LARGE_MESH), root / LARGE_MESH)
+    for name, source in LARGE_MESHES.values():
+        nbformat.write(_lab.code_notebook(source), root / name)
     server = _lab.LabServer(
         root, tmp_path_factory.mktemp(f"lab-{tag}-home"), comms=comms, base_url=base_url, extra_args=lab_arguments(root)
     )
@@ -669,13 +678,15 @@ _JS_COARSE_VS_WHOLE = """(v) => {
 
 @pytest.mark.browser
 @_on_lab(["disabled"])
-def test_a_large_mesh_is_drawn_coarse_while_the_hand_moves_and_whole_when_it_rests(page, lab):
+@pytest.mark.parametrize("shading", sorted(LARGE_MESHES))
+def test_a_large_mesh_is_drawn_coarse_while_the_hand_moves_and_whole_when_it_rests(shading, page, lab):
     """A 100k-triangle surface: frames of a camera drag and of a slider drag are drawn from a clustered copy of
     about 10k triangles; the frame after the hand rests is the whole mesh, showing the last value. The coarse
     copy follows the mesh (after the slider moved the wave, coarse and whole frames agree) and looks like it:
     under 0.5% of the pixels change between surface and background (the border is kept: frayed inwards, 1.5%
-    did), and the colours differ by under 2 of 255."""
-    lp, view = _first_view_settled(page, lab, LARGE_MESH)
+    did), and the colours differ by under 2 of 255. Smooth-shaded, the coarse copy has normals of its own, and the
+    whole mesh's are made when it is drawn (not in every frame of a drag)."""
+    lp, view = _first_view_settled(page, lab, LARGE_MESHES[shading][0])
     before = view.evaluate("(v) => v.__ck.copy.frames.map((f) => f.coarse)")
     assert before and not any(before), before  # nothing is drawn coarse before the hand moves
     m = page.mouse
