@@ -194,6 +194,12 @@ function clusterMesh(positions, index, target) {
   return { cluster, counts, n: cells.size, index: Uint32Array.from(faces) };
 }
 
+// whether a thing is a mesh large enough to be drawn coarse while the hand moves
+function coarsens(t) {
+  const index = t.object3d.geometry.index;
+  return t.kind === "mesh" && !!index && index.count / 3 > LOD_MIN_TRIANGLES;
+}
+
 // each coarse vertex the mean of its cell's vertices (stride 3: positions, or colours as 0..1)
 function clusterMeans(lod, values, out) {
   out.fill(0);
@@ -779,6 +785,14 @@ class ViewCopy {
       // draw these slider values (model id -> value; the others as shown) from a table, as a drag would
       drawAhead: (values) => drawAhead(this.store, Object.assign({}, (this.store.state || {}).values, values)),
       copy: this,
+      // this copy drawn now and read back: RGBA bytes, rows from the bottom, the drawing buffer's size
+      readBack: () => {
+        const gl = this.renderer.getContext();
+        this.draw();
+        const px = new Uint8Array(gl.drawingBufferWidth * gl.drawingBufferHeight * 4);
+        gl.readPixels(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight, gl.RGBA, gl.UNSIGNED_BYTE, px);
+        return px;
+      },
       // milliseconds per frame of n frames drawn back to back (each read back, so the GPU work is counted)
       timeDraws: (n = 20) => {
         const gl = this.renderer.getContext();
@@ -1050,7 +1064,9 @@ class ViewCopy {
     this.cameraMoved();
   }
 
+  // the page moved the camera, from an input (drag, wheel, keys): coarse meshes until the hand rests
   cameraMoved() {
+    this.store.lastInput = performance.now();
     this.invalidate();
     clearTimeout(this.cameraTimer);
     this.cameraTimer = setTimeout(() => this.sendCamera(), 150);
@@ -1151,7 +1167,7 @@ class ViewCopy {
     const g = t.object3d.geometry;
     const index = g.index && g.index.array;
     const pos = g.getAttribute("position");
-    if (!index || !pos || index.length / 3 <= LOD_MIN_TRIANGLES) return null;
+    if (!pos || !coarsens(t)) return null;
     let c = t.coarse;
     if (!c || c.topology !== index) {
       this.dropCoarse(t);
@@ -1192,11 +1208,8 @@ class ViewCopy {
   // the coarse copies of new large meshes made while the page is idle, not in a drag's first frame (35 ms at 100k)
   prepareCoarse() {
     if (this.coarseIdle) return;
-    const wanted = () => [...this.things.values()].filter((t) => {
-      const g = t.object3d.geometry;
-      return t.kind === "mesh" && g.index && g.index.count / 3 > LOD_MIN_TRIANGLES
-        && !(t.coarse && t.coarse.topology === g.index.array);
-    });
+    const wanted = () => [...this.things.values()].filter(
+      (t) => coarsens(t) && !(t.coarse && t.coarse.topology === t.object3d.geometry.index.array));
     if (!wanted().length) return;
     const idle = globalThis.requestIdleCallback || ((f) => setTimeout(f, 200));
     this.coarseIdle = idle(() => {
@@ -1322,8 +1335,7 @@ class ViewCopy {
     root.addEventListener("pointermove", (e) => {
       if (!this.drag) return;
       const [x, y] = this.eventXY(e);
-      this.store.lastInput = performance.now();
-      if (this.drag.mode === "custom") { this.sendPointer("drag", x, y); return; }
+      if (this.drag.mode === "custom") { this.store.lastInput = performance.now(); this.sendPointer("drag", x, y); return; }
       if (this.pendingInput === null) this.pendingInput = performance.now();
       this.orbitFrom(this.drag.start, this.drag.C, arcballMatrix(this.drag.p0, projectToSphere(x, y)));
       this.cameraMoved();
@@ -1340,14 +1352,10 @@ class ViewCopy {
     root.addEventListener("wheel", (e) => {
       e.preventDefault();
       const scale = { 1: 33, 2: 400 }[e.deltaMode] || 1;
-      this.store.lastInput = performance.now();
       if (this.pendingInput === null) this.pendingInput = performance.now();
       this.zoom(Math.min(2, Math.max(0.5, 1.1 ** ((-e.deltaY * scale) / 100))));
     }, { passive: false });
     root.addEventListener("keydown", (e) => {
-      if (["ArrowLeft", "ArrowRight", "ArrowUp", "ArrowDown", "+", "=", "-", "_"].includes(e.key)) {
-        this.store.lastInput = performance.now();
-      }
       const step = e.shiftKey ? 15 : 5;
       const C = this.basis();
       const turn = { ArrowLeft: [0, 1, 0, -step], ArrowRight: [0, 1, 0, step], ArrowUp: [1, 0, 0, -step],

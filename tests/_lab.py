@@ -386,7 +386,6 @@ class LabServer(ServerProcess):
 # A view of a 100k-triangle surface whose phase a slider moves (the benchmark's large case, and the browser test of
 # drawing large meshes coarse while the hand moves).
 LARGE_MESH = """\
-import nbformat
 import numpy as np
 import ipywidgets as widgets
 import coursekit.viz as viz

@@ -569,12 +569,7 @@ _JS_LINES_FLAT_VS_INSTANCED = """(v) => {
     for (const [, t] of things) { t.version = -1; t.geometryVersion = -1; }
     c.drawnVersion = null;
   };
-  const read = () => {
-    c.draw();
-    const px = new Uint8Array(W * H * 4);
-    gl.readPixels(0, 0, W, H, gl.RGBA, gl.UNSIGNED_BYTE, px);
-    return px;
-  };
+  const read = () => v.__ck.readBack();
   const limit = c.maxFlatSegments;
   const out = [];
   for (const [id, t] of things) {
@@ -655,9 +650,7 @@ _JS_COARSE_VS_WHOLE = """(v) => {
   const W = gl.drawingBufferWidth, H = gl.drawingBufferHeight;
   const read = (coarse) => {
     c.store.lastInput = coarse ? performance.now() : -Infinity;
-    c.draw();
-    const px = new Uint8Array(W * H * 4);
-    gl.readPixels(0, 0, W, H, gl.RGBA, gl.UNSIGNED_BYTE, px);
+    const px = v.__ck.readBack();
     return [px, c.drawnCoarse];
   };
   const [coarse, wasCoarse] = read(true);
